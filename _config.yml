@@ -36,11 +36,11 @@ sphinx:
     # it injects a script pointing at a CDN, twice, on every page), plus the book's own.
     # thesis_bibliography numbers the references as the thesis does.
     # sphinx-mathjax-offline serves MathJax 3.2.2 from _static/mathjax (mathjax_path below).
-    # mbotlib.viz serves the meshcat viewer script at _static/meshcat/ so that the 3-D scenes
+    # mbotlib.presentation.viz serves the meshcat viewer script at _static/meshcat/ so that the 3-D scenes
     # of viz.show_in_book() render offline and reference it instead of inlining 0.8 MB each.
     extensions: [sphinx_togglebutton, sphinx_copybutton, myst_nb, jupyter_book, sphinx_comments,
                  sphinx_external_toc, sphinx.ext.intersphinx, sphinx_design, sphinx_book_theme,
-                 sphinxcontrib.bibtex, thesis_bibliography, sphinx-mathjax-offline, mbotlib.viz]
+                 sphinxcontrib.bibtex, thesis_bibliography, sphinx-mathjax-offline, mbotlib.presentation.viz]
     mathjax_path: mathjax/tex-mml-chtml.js
     # pydata-sphinx-theme reads the colour mode from here; empty, a fresh browser logs
     # "Got invalid theme mode".  Light: the figures have white backgrounds.

@@ -6,7 +6,7 @@
 
 Three runs of the real ELF on the simulated ATmega328P at 16 MHz, with the drive plant:
   idle        the joints holding (after a move), no traffic;
-  scripted    the deterministic serial load of mbotlib.sim.serial_load_script: G3 moves of all
+  scripted    the deterministic serial load of mbotlib.controller.sim.serial_load_script: G3 moves of all
               six joints, streamed segments and status queries back to back;
   host        the same kind of traffic from a host through MBot on the pty, as fast as pyserial
               sends it, for a few seconds of wall time.
@@ -23,9 +23,9 @@ import argparse
 import sys
 import time
 
-from mbotlib import protocol
-from mbotlib.client import MBot
-from mbotlib.sim import F_CPU, Simulator, run_script, serial_load_script, tick_us
+from mbotlib.controller import protocol
+from mbotlib.controller.client import MBot
+from mbotlib.controller.sim import F_CPU, Simulator, run_script, serial_load_script, tick_us
 
 TARGET_WORST_US = 200.0
 TARGET_JITTER = 0.01
@@ -73,7 +73,7 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--quick", action="store_true", help="shorter runs")
     args = parser.parse_args(argv)
     print(f"ATmega328P at {F_CPU / 1e6:.0f} MHz, six joints, "
-          "drive plant (mbotlib.sim.harness_drives)")
+          "drive plant (mbotlib.controller.sim.harness_drives)")
     idle = run_script([protocol.all_joints_command([20] * 6) + "\n"],
                       quiet_ms=300 if args.quick else 1000)
     scripted = run_script(serial_load_script(6 if args.quick else 24), quiet_ms=5)

@@ -9,9 +9,13 @@ One concept per module:
   ``dynamics``, ``trajectory``;
 * Chapter 3: ``registration``;
 * Chapter 4 and Appendix A: ``identification``, ``drive``, ``control``;
-* Chapter 5 and Appendix C: ``protocol``, ``client``, ``sim``, ``cli`` (the ``mbot`` command);
-* Chapter 6: ``resolved_rate``;
-* presentation: ``viz`` (meshcat), ``plotting``, ``diagrams``; ``runtime`` (allocator setting).
+* Chapter 6: ``resolved_rate``; ``runtime`` (allocator setting).
+
+Two layers sit on top of these and are never imported by them:
+
+* ``controller``: the firmware's side (Chapter 5 and Appendix C): ``protocol``, ``client``,
+  ``sim`` (the simavr harness), ``fil`` (firmware in the loop), ``cli`` (the ``mbot`` command);
+* ``presentation``: what the book shows: ``plotting``, ``diagrams``, ``viz`` (meshcat).
 
 All quantities are SI (m, kg, s, rad) unless a name says otherwise.
 """

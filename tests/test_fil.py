@@ -6,7 +6,8 @@ import math
 import numpy as np
 import pytest
 
-from mbotlib import control, data, dynamics, fil, protocol, sim
+from mbotlib import control, data, dynamics
+from mbotlib.controller import fil, protocol, sim
 from mbotlib.drive import DriveStepper, identified_parameters
 
 

@@ -5,11 +5,11 @@ import re
 import numpy as np
 import pytest
 
-from mbotlib import protocol
-from mbotlib.cli import main as mbot_main
-from mbotlib.client import MBot, MBotError
+from mbotlib.controller import protocol
+from mbotlib.controller.cli import main as mbot_main
+from mbotlib.controller.client import MBot, MBotError
 from mbotlib.data import scalar
-from mbotlib.sim import Simulator, run_script
+from mbotlib.controller.sim import Simulator, run_script
 
 READY_POSE_IN_LIMITS = [15, 30, 0, 90, 0, 60]
 

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from mbotlib import protocol
-from mbotlib.protocol import ProtocolError
+from mbotlib.controller import protocol
+from mbotlib.controller.protocol import ProtocolError
 
 
 def test_commands_follow_appendix_c_syntax():

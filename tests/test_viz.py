@@ -11,7 +11,8 @@ import numpy as np
 import pytest
 import umsgpack
 
-from mbotlib import kinematics, viz
+from mbotlib import kinematics
+from mbotlib.presentation import viz
 
 MODEL = kinematics.mbot()
 Q_MID = (MODEL.lower + MODEL.upper) / 2
@@ -212,7 +213,7 @@ def test_sphinx_extension_serves_the_viewer(tmp_path, monkeypatch):
     monkeypatch.delenv(viz.BOOK_ENV, raising=False)
     src = tmp_path / "src"
     src.mkdir()
-    (src / "conf.py").write_text("extensions = ['mbotlib.viz']\n")
+    (src / "conf.py").write_text("extensions = ['mbotlib.presentation.viz']\n")
     (src / "index.rst").write_text("Test\n====\n")
     app = Sphinx(str(src), str(src), str(tmp_path / "html"), str(tmp_path / "doctrees"), "html",
                  status=None, warning=io.StringIO(), freshenv=True)

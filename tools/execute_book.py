@@ -68,9 +68,9 @@ def main() -> int:
     cache_dir.parent.mkdir(parents=True, exist_ok=True)
     stamp.write_text(current + "\n")
 
-    # The environment of the book build's kernels: mbotlib.viz, a Sphinx extension of the
+    # The environment of the book build's kernels: mbotlib.presentation.viz, a Sphinx extension of the
     # book, sets its variable in the Sphinx process (see its setup()).
-    from mbotlib import viz
+    from mbotlib.presentation import viz
 
     os.environ.update(KERNEL_ENV)
     os.environ[viz.BOOK_ENV] = viz.BOOK_VIEWER_JS

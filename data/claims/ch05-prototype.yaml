@@ -28,7 +28,7 @@ claims:
     rel: 0.0001
   status: reproduced
   note: 'Ours is the mean period between rising edges of the probe pin PB0, measured cycle-exactly in
-    simavr over 3.4 s of simulated time of continuous serial traffic (mbotlib.sim.serial_load_script);
+    simavr over 3.4 s of simulated time of continuous serial traffic (mbotlib.controller.sim.serial_load_script);
     here one ATmega328P runs all six joints (the thesis: two per joint-controller ATmega328).'
 - id: ch5.firmware.loop_period_range
   source: §5.3, p. 52

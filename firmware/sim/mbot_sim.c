@@ -20,7 +20,7 @@
  *   --speed X             throttle to X times real time (1 = real time; default: as fast as
  *   --realtime              possible); --realtime is --speed 1
  *   --plant-file FILE     the drives of plant.h (Eq. (84), Table 5.1, Appendix A friction), from
- *                         the parameter file mbotlib.sim.write_plant_file writes from data/
+ *                         the parameter file mbotlib.controller.sim.write_plant_file writes from data/
  *   --plant hold          the joints do not move (the default without --plant-file)
  *   --pose q1,...,q6      initial joint angles [deg] (default all 0)
  *   --sensor-offset o1,...,o6  sensor zero minus joint zero [deg] (what G6 calibrates)
@@ -30,7 +30,7 @@
  *   --report FILE         at exit, write JSON: simulated time, UART, SPI and probe-pin counts
  *   --trace FILE          write every sampling instant (plant angles and speeds), sensor frame,
  *                         DAC update, sensor reset, outer period and stream state, with its
- *                         cycle (CSV; mbotlib.sim reads it)
+ *                         cycle (CSV; mbotlib.controller.sim reads it)
  *   --max-ms T            stop after T ms of simulated time
  *   --quiet-ms T          stdio mode quiet period [ms of simulated time] (default 20)
  * The probe pins are timed exactly in CPU cycles: PB0 (high from the sampling instant to the end

@@ -10,7 +10,7 @@
  * zero-order-hold matrices exp([A B; 0 0] h) of the state space [omega_m, i_a, theta] come from
  * mbotlib, so that the 1.4 us electrical pole costs nothing), friction is the same Karnopp
  * stick-slip rule.  The harness reads every number from a parameter file that mbotlib writes
- * from data/ (mbotlib.sim.write_plant_file), so the Python model and the plant here are the
+ * from data/ (mbotlib.controller.sim.write_plant_file), so the Python model and the plant here are the
  * same model with the same numbers: stepped with the same inputs they agree bit for bit.
  *
  * Time is a grid of `step` seconds from 0: a sensor reads the state at the last grid point, a
@@ -47,7 +47,7 @@ typedef struct {
 
 /* PLANT_HOLD at `angle_rad`. */
 void plant_init_hold(plant_t *plant, const double angle_rad[PLANT_JOINTS]);
-/* PLANT_DRIVE from a parameter file (format: mbotlib.sim.write_plant_file); the drives start at
+/* PLANT_DRIVE from a parameter file (format: mbotlib.controller.sim.write_plant_file); the drives start at
  * rest at `angle_rad`.  Returns 0, or -1 with a message in `error`. */
 int plant_init_drive(plant_t *plant, const char *path, const double angle_rad[PLANT_JOINTS],
                      char *error, int error_size);

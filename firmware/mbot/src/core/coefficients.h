@@ -1,4 +1,4 @@
-// Every number of the joint controller, in one place.  mbotlib.fil reads the constants it
+// Every number of the joint controller, in one place.  mbotlib.controller.fil reads the constants it
 // models (the velocity filter, the sensor and DAC resolution, the periods) from this file.
 #pragma once
 #include <stdint.h>

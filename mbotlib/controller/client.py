@@ -1,7 +1,7 @@
 """The PC-side client of the robot controller (§5.5, §5.6), over a serial port at 57600 baud.
 
 ``MBot(port)`` works the same on the hardware's USB serial port and on the pty of the simulated
-controller (:class:`mbotlib.sim.Simulator`)::
+controller (:class:`mbotlib.controller.sim.Simulator`)::
 
     with Simulator() as port, MBot(port) as bot:
         bot.joints([15, 30, 0, 90, 0, 60])
@@ -21,7 +21,7 @@ import serial
 from numpy.typing import ArrayLike, NDArray
 
 from . import protocol
-from .data import scalar
+from ..data import scalar
 from .protocol import ErrorCode, Reply, Status
 
 #: §5.5: "a serial (RS232) interface at 57600[bps]".

@@ -2,7 +2,7 @@
 and the same discrete cascaded loop in Python (§6.4, Fig. 6.8).
 
 The firmware (``firmware/``) runs Eq. (101)-(102) in fixed point on 14-bit sensor readings and
-writes 12-bit DAC codes; the harness steps the drives of :func:`mbotlib.sim.harness_drives`.
+writes 12-bit DAC codes; the harness steps the drives of :func:`mbotlib.controller.sim.harness_drives`.
 :func:`firmware_loop` runs the identical loop in Python -- the same drive and friction model
 (:class:`mbotlib.drive.DriveStepper`, same step), the firmware's coefficients and velocity
 filter read from ``coefficients.h``, its anti-windup, its 14-bit quantization, its sampling-to-
@@ -27,9 +27,10 @@ from functools import cache
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import control, protocol
+from .. import control
+from . import protocol
 from .client import MBot
-from .drive import Drive
+from ..drive import Drive
 from .sim import F_CPU, FIRMWARE_DIR, PLANT_STEP, SUPPLY_VOLTAGE, Trace
 
 Array = NDArray[np.float64]
@@ -109,7 +110,7 @@ def stream_knots(duration: float, start: float, end: float, points: int,
     """An LSPB from ``start`` to ``end`` [rad] in ``duration`` [s] (§2.9, the Robotics Toolbox
     default blend), sampled at ``points + 1`` knots a whole number of outer periods apart, after
     a hold of ``t_hold`` at ``start``: (knot times [s], knot angles [rad])."""
-    from .trajectory import lspb
+    from ..trajectory import lspb
 
     period = outer_period()
     step = round(duration / points / period) * period
@@ -278,7 +279,7 @@ def replay_plant(drive: Drive, fil: FilResponse, step: float = PLANT_STEP) -> Ar
     """The harness's plant replayed in Python: :class:`mbotlib.drive.DriveStepper` from rest at
     ``fil.theta0``, driven by the DAC updates the firmware actually wrote (each acting from the
     plant step it fell in, as in ``plant.c``); -> the angle at each of ``fil.time``."""
-    from .drive import DriveStepper
+    from ..drive import DriveStepper
 
     stepper = DriveStepper(drive, step, friction=True, theta0=fil.theta0)
     changes = np.floor(fil.voltage_time / step + 1e-9).astype(int)

@@ -19,7 +19,7 @@ which records the commands and writes them as static HTML that needs no server o
 
 In the book the viewer's JavaScript (``main.min.js`` of the ``meshcat`` package) is served
 from ``_static``: listing this module as a Sphinx extension (``_config.yml``:
-``sphinx: extra_extensions: [mbotlib.viz]``) copies it there and tells the notebook kernels
+``sphinx: extra_extensions: [mbotlib.presentation.viz]``) copies it there and tells the notebook kernels
 to reference it instead of inlining its 0.8 MB into every scene.
 """
 
@@ -47,9 +47,9 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 from numpy.typing import ArrayLike, NDArray
 from scipy.spatial.transform import Rotation
 
-from .kinematics import N_JOINTS, MDHModel, fkine, link_frames, mbot
+from ..kinematics import N_JOINTS, MDHModel, fkine, link_frames, mbot
 from .plotting import thesis_title
-from .transforms import is_rigid_transform, rot_x, rot_z, rp_to_trans
+from ..transforms import is_rigid_transform, rot_x, rot_z, rp_to_trans
 
 Array = NDArray[np.float64]
 Viewer = Any  # a meshcat.Visualizer or a StaticScene: the subset both implement
@@ -375,7 +375,7 @@ _BOOK_LOADER = """<script>
   script.onload = function () { @START@ };
   script.onerror = function () {
     document.body.textContent = 'The meshcat viewer script was not found at ' + script.src;
-    console.error('mbotlib.viz: meshcat viewer script not found at ' + script.src);
+    console.error('mbotlib.presentation.viz: meshcat viewer script not found at ' + script.src);
   };
   document.head.appendChild(script);
 })();

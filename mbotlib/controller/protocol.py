@@ -18,7 +18,7 @@ Extensions of the thesis's protocol, documented as such in the Appendix C notebo
   ``~`` resume (motion commands accepted again), Ctrl-X reset (drops the partial line, clears
   the latched faults and holds the current position).
 
-This module only encodes and decodes text; :mod:`mbotlib.client` talks to the controller.
+This module only encodes and decodes text; :mod:`mbotlib.controller.client` talks to the controller.
 """
 
 from __future__ import annotations

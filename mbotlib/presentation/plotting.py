@@ -11,8 +11,8 @@ import matplotlib as mpl
 import numpy as np
 from IPython.display import Markdown
 
-from .data import load_equations, load_table
-from .runtime import tune_allocator
+from ..data import load_equations, load_table
+from ..runtime import tune_allocator
 
 #: Colours used consistently across the book: thesis values, ours, measured, simulated.
 COLORS = {"thesis": "#1f77b4", "ours": "#d62728", "measured": "#2ca02c", "simulated": "#9467bd",
