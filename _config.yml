@@ -30,7 +30,7 @@ launch_buttons:
   thebe: false
 
 sphinx:
-  local_extensions: {thesis_bibliography: book/_ext}
+  local_extensions: {thesis_bibliography: book/_ext, thesis_numbers: book/_ext}
   config:
     # The complete extension list: jupyter-book's defaults without sphinx_thebe (no live code:
     # it injects a script pointing at a CDN, twice, on every page), plus the book's own.
@@ -40,7 +40,7 @@ sphinx:
     # of viz.show_in_book() render offline and reference it instead of inlining 0.8 MB each.
     extensions: [sphinx_togglebutton, sphinx_copybutton, myst_nb, jupyter_book, sphinx_comments,
                  sphinx_external_toc, sphinx.ext.intersphinx, sphinx_design, sphinx_book_theme,
-                 sphinxcontrib.bibtex, thesis_bibliography, sphinx-mathjax-offline, mbotlib.presentation.viz]
+                 sphinxcontrib.bibtex, thesis_bibliography, thesis_numbers, sphinx-mathjax-offline, mbotlib.presentation.viz]
     mathjax_path: mathjax/tex-mml-chtml.js
     # pydata-sphinx-theme reads the colour mode from here; empty, a fresh browser logs
     # "Got invalid theme mode".  Light: the figures have white backgrounds.
@@ -50,8 +50,13 @@ sphinx:
     bibtex_reference_style: label
     # Numbered as the thesis's reference list, [1]-[25] (book/_ext/thesis_bibliography.py).
     bibtex_default_style: thesis
-    # Figures carry the thesis numbers in their captions ("Figure 4.10: ..."), so Sphinx adds none.
-    numfig: false
+    # Figures, tables and equations are numbered as in the thesis, once: thesis_numbers takes
+    # "Figure 4.10: " off a caption (or "Table 2.1: " off a title, or the label eq-87 of an
+    # equation) and gives the number to numfig, so {numref} and {eq} links read "Figure 4.10"
+    # and "(87)".  Figures that are not the thesis's carry no number.
+    numfig: true
+    numfig_format: {figure: "Figure %s", table: "Table %s", code-block: "Listing %s", section: "Section %s"}
+    math_numfig: true
     nb_execution_raise_on_error: true
     nb_merge_streams: true
     # Markdown displayed by the notebooks (ledger tables) is MyST: tables, math, roles.

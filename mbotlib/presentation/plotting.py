@@ -1,11 +1,13 @@
 """Notebook set-up and the book's plotting conventions.
 
-Every figure carries the thesis figure number in its title and units on every axis.
+Every figure has units on every axis; its thesis number is in its caption (the notebook
+cell's ``mystnb.figure`` metadata), not in the image.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterable
+from fractions import Fraction
 
 import matplotlib as mpl
 import numpy as np
@@ -39,20 +41,43 @@ def setup_notebook() -> None:
     })
 
 
+def equation_label(number: int) -> str:
+    """The book's label of the thesis's equation ``number``: ``{eq}`eq-87``` links to it."""
+    return f"eq-{number}"
+
+
+def pi_multiple(angle: float) -> str:
+    """An angle in radians as the thesis prints it, a fraction of π: ``0``, ``π/2``, ``−π/2``."""
+    ratio = Fraction(angle / np.pi).limit_denominator(12)
+    if ratio == 0:
+        return "0"
+    sign = "−" if ratio < 0 else ""
+    numerator = "" if abs(ratio.numerator) == 1 else str(abs(ratio.numerator))
+    denominator = "" if ratio.denominator == 1 else f"/{ratio.denominator}"
+    return f"{sign}{numerator}π{denominator}"
+
+
+def table_label(name: str) -> str:
+    """The book's label of a thesis table of ``data/``: ``"table_a_1"`` -> ``tab-a-1``
+    (``{numref}`tab-a-1``` links to it)."""
+    return "tab-" + name.removeprefix("table_").replace("_", "-")
+
+
 def printed_equations(numbers: Iterable[int]) -> Markdown:
-    """The thesis's equations ``numbers`` as printed, each numbered as in the thesis
-    (``\\tag{n}``), for display in a notebook (``data/equations.yaml``)."""
+    """The thesis's equations ``numbers`` as printed (``data/equations.yaml``), for display in
+    a notebook, each labelled ``eq-<n>``: the book numbers it ``(n)``, as the thesis does."""
     equations = load_equations()
-    # An amsmath block, not $$...$$: MyST wraps multi-line $$ math in "split", where \\tag fails.
-    blocks = [f"\\begin{{equation*}}\n{equations[n].latex} \\tag{{{n}}}\n\\end{{equation*}}"
+    blocks = [f"```{{math}}\n:label: {equation_label(n)}\n{equations[n].latex}\n```"
               for n in numbers]
     return Markdown("\n\n".join(blocks))
 
 
-def thesis_table(name: str, *, transpose: bool = False) -> Markdown:
-    """A thesis table from ``data/`` as printed, under its thesis number and caption
-    ("Table A.1: Measurements for Armature Resistance ..."), with its source.  ``transpose``
-    lays the rows out as columns, as the thesis prints Tables A.1 and A.2."""
+def thesis_table(name: str, *, transpose: bool = False, continued: bool = False) -> Markdown:
+    """A thesis table from ``data/`` as printed, numbered and captioned as in the thesis
+    ("Table A.1: Measurements for Armature Resistance ..."; label ``tab-a-1``), with its source.  ``transpose``
+    lays the rows out as columns, as the thesis prints Tables A.1 and A.2.  ``continued``: a
+    further part of a thesis table shown in parts (Table 6.1), which does not take its number
+    again."""
     table = load_table(name)
     number = table.source.split(",")[0]
     columns = table.columns
@@ -68,16 +93,13 @@ def thesis_table(name: str, *, transpose: bool = False) -> Markdown:
         header = ["", *[str(i + 1) for i in range(len(rows))]]
     else:
         body, header = rows, columns
-    lines = [f"**{number}: {table.caption}**", "",
+    # A MyST table: the book numbers it as the thesis does, and {numref} links to it.
+    title = f"{number} (continued): {table.caption}" if continued else f"{number}: {table.caption}"
+    lines = [f"```{{table}} {title}", f":name: {table_label(name)}", "",
              "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     lines += ["| " + " | ".join(r) + " |" for r in body]
-    lines += ["", f"*Source: {table.source}; file `data/tables/{table.path.name}`.*"]
+    lines += ["```", "", f"*Source: {table.source}; file `data/tables/{table.path.name}`.*"]
     return Markdown("\n".join(lines))
-
-
-def thesis_title(figure: str, caption: str) -> str:
-    """The title of a regenerated figure: ``"Figure 2.3: Plot of gravity loading torques"``."""
-    return f"{figure}: {caption}"
 
 
 def draw_frame(ax, transform: np.ndarray, label: str, *, length: float = 10.0,  # noqa: ANN001

@@ -48,7 +48,6 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.spatial.transform import Rotation
 
 from ..kinematics import N_JOINTS, MDHModel, fkine, link_frames, mbot
-from .plotting import thesis_title
 from ..transforms import is_rigid_transform, rot_x, rot_z, rp_to_trans
 
 Array = NDArray[np.float64]
@@ -468,7 +467,8 @@ def plot_arm(q: ArrayLike, model: MDHModel | None = None, *, ax: Any = None,
            zlabel="world z [mm]")
     ax.set_aspect("equal")
     ax.view_init(elev=20, azim=-50)
-    ax.set_title(title or thesis_title("Figure 5.2", "Manipulator model (simplified geometry)"))
+    if title:
+        ax.set_title(title)
     return ax
 
 
