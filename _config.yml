@@ -47,6 +47,7 @@ sphinx:
     html_context: {default_mode: light}
     html_static_path: [book/_static]
     html_css_files: [mbot-book.css]
+    html_js_files: [mbot-report.js]
     bibtex_reference_style: label
     # Numbered as the thesis's reference list, [1]-[25] (book/_ext/thesis_bibliography.py).
     bibtex_default_style: thesis

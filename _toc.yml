@@ -8,6 +8,7 @@ parts:
     chapters:
       - file: book/howto
       - file: book/reproduction_report
+      - file: book/errata
   - caption: Chapters
     numbered: false   # the chapter titles carry the thesis numbers
     chapters:

@@ -115,10 +115,12 @@ class Claim:
         return out
 
     def summary(self) -> str:
+        """One line: the status first, then our value and the thesis's, then what the claim is
+        (``✓ reproduced: ours 58.6 mm, thesis 58.6 mm — ch2.x [Eq. (10)] d5``)."""
         mark = MARKS.get(self.status, "?")
         unit = "" if self.unit in ("-", "") else f" {self.unit}"
-        return (f"{mark} {self.id} [{self.source}] {self.quantity}: thesis {brief(self.thesis)}"
-                f"{unit}, ours {brief(self.ours)}{unit} — {self.status}")
+        return (f"{mark} {self.status}: ours {brief(self.ours)}{unit}, thesis "
+                f"{brief(self.thesis)}{unit} — {self.id} [{self.source}] {self.quantity}")
 
 
 def brief(value: Any) -> str:
@@ -364,16 +366,18 @@ def counts_table(ledger: dict[str, Claim] | None = None) -> str:
     return "\n".join(lines)
 
 
-#: The columns :func:`markdown_table` can show: ``claim`` is the id with its source, ``cause``
-#: the note under another heading.
+#: The columns :func:`markdown_table` can show: ``claim`` is the quantity over the id (in the
+#: book, a link to the cell that checks it) and its source; ``status`` is its mark; ``note`` folds the note away until it is opened,
+#: ``cause`` shows it in full.
 TABLE_COLUMNS = ("id", "source", "claim", "quantity", "thesis", "ours", "status", "note", "cause")
 
 
 def markdown_table(claims: list[Claim],
-                   columns: tuple[str, ...] = ("id", "source", "quantity", "thesis", "ours",
-                                               "status", "note")) -> str:
-    """The claims as a Markdown table of ``columns`` (from :data:`TABLE_COLUMNS`).  Values
-    carry their unit; formulas are shown as code."""
+                   columns: tuple[str, ...] = ("status", "claim", "thesis", "ours", "note")
+                   ) -> str:
+    """The claims as a MyST Markdown table of ``columns`` (from :data:`TABLE_COLUMNS`).  Values
+    carry their unit; formulas are shown as code; each status cell carries
+    ``data-status`` for the report's filter."""
     unknown = set(columns) - set(TABLE_COLUMNS)
     if unknown:
         raise ValueError(f"unknown column(s) {sorted(unknown)}; choose from {list(TABLE_COLUMNS)}")
@@ -385,12 +389,18 @@ def markdown_table(claims: list[Claim],
             return "`" + str(v).replace("`", "'") + "`"
         return brief(v) + ("" if c.unit in ("-", "") else f" {c.unit}")
 
+    def note(c: Claim) -> str:
+        if not c.note.strip():
+            return ""
+        return f"<details><summary>note</summary>{c.note}</details>"
+
     def cells(c: Claim) -> dict[str, str]:
-        return {"id": f"`{c.id}`", "source": c.source, "claim": f"`{c.id}` ({c.source})",
-                "quantity": c.quantity,
+        return {"id": f"`{c.id}`", "source": c.source,
+                "claim": f"{c.quantity}<br>{{claim}}`{c.id}` · {c.source}", "quantity": c.quantity,
                 "thesis": value(c, c.thesis), "ours": value(c, c.ours),
-                "status": f"{MARKS.get(c.status, '?')} {c.status}", "note": c.note,
-                "cause": c.note}
+                "status": (f'<span class="mbot-status" data-status="{c.status}" '
+                           f'title="{c.status}">{MARKS.get(c.status, "?")}</span>'),
+                "note": note(c), "cause": c.note}
 
     lines = ["| " + " | ".join(columns) + " |",
              "|" + "---|" * len(columns)]

@@ -175,3 +175,15 @@ def test_chapter_names_and_counts_table(ledger_dir):
     table = claims.counts_table().splitlines()
     assert table[2] == "| Chapter 9 | 4 | 1 | 1 | 6 |"
     assert table[-1] == "| **all** | **4** | **1** | **1** | **6** |"
+
+
+def test_summary_puts_the_status_first(ledger_dir):
+    """The status leads, then ours and the thesis's value; the rest may wrap."""
+    line = claims.check("t.good", 10.02).summary()
+    assert line.startswith("✓ reproduced: ours 10.02 mm, thesis 10 mm — t.good ")
+
+
+def test_markdown_table_links_each_claim_and_folds_its_note(ledger_dir):
+    table = claims.markdown_table([claims.get("t.good")]).splitlines()
+    assert table[0] == "| status | claim | thesis | ours | note |"
+    assert "{claim}`t.good`" in table[2] and 'data-status="reproduced"' in table[2]
