@@ -75,6 +75,20 @@ def to_script(nb: Path, dest: Path) -> None:
     Path(dest).write_text("\n\n".join(parts) + "\n", encoding="utf-8")
 
 
+def coalesce_streams(outputs: list) -> list:
+    """Consecutive stdout (or stderr) chunks as one output: how the kernel splits a cell's
+    printing depends on timing, the committed outputs must not."""
+    merged: list = []
+    for output in outputs:
+        if (output.get("output_type") == "stream" and merged
+                and merged[-1].get("output_type") == "stream"
+                and merged[-1]["name"] == output["name"]):
+            merged[-1]["text"] += output["text"]
+        else:
+            merged.append(output)
+    return merged
+
+
 def execute(nb: Path) -> None:
     notebook = nbformat.read(nb, as_version=4)
     os.environ.setdefault("MPLBACKEND", "Agg")
@@ -90,6 +104,7 @@ def execute(nb: Path) -> None:
         cell.execution_count = count
         if CHECK_MARK not in cell.source:
             cell.outputs = []
+        cell.outputs = coalesce_streams(cell.outputs)
         for output in cell.outputs:
             if "execution_count" in output:
                 output["execution_count"] = count
