@@ -1,5 +1,5 @@
 // The reproduction report: show the claims of one status only (the buttons of
-// div.mbot-filter), and hide the chapters left without a claim shown.
+// div.mbot-filter), and hide the tables left without a claim shown.
 document.addEventListener("DOMContentLoaded", () => {
   const filter = document.querySelector("div.mbot-filter");
   if (!filter) return;
@@ -14,9 +14,7 @@ document.addEventListener("DOMContentLoaded", () => {
       row.classList.toggle("mbot-hidden", status !== "all" && !!mark && mark.dataset.status !== status);
     }
     document.querySelectorAll("table.mbot-ledger").forEach(table => {
-      const section = table.closest("section");
-      const shown = table.querySelectorAll("tbody tr:not(.mbot-hidden)").length;
-      if (section) section.hidden = shown === 0;
+      table.hidden = table.querySelectorAll("tbody tr:not(.mbot-hidden)").length === 0;
     });
   });
 });

@@ -72,6 +72,9 @@ _COLLECT = """async () => {
     untypeset: maths.filter(m => !m.querySelector('mjx-container')).map(m => m.textContent),
     math_errors: [...document.querySelectorAll('mjx-merror')].map(e => e.textContent),
     raw_tex: (prose.textContent.match(/.{0,40}(\\$\\$|\\\\begin\\{).{0,40}/g) || []),
+    overflowing: [...document.querySelectorAll('div.cell_output pre')]
+                 .filter(e => e.scrollWidth > e.clientWidth + 1)
+                 .map(e => e.textContent.slice(0, 80)),
     cells: [...document.querySelectorAll('div.cell')].map(c => ({
       images: c.querySelectorAll('.cell_output img').length,
       scenes: c.querySelectorAll('.cell_output iframe.mbot-meshcat').length})),
@@ -220,6 +223,7 @@ def content_problems(docname: str, found: dict, origin: str) -> list[str]:
     out += [f"not typeset: {tex[:80]}" for tex in found["untypeset"]]
     out += [f"MathJax error: {text}" for text in found["math_errors"]]
     out += [f"raw TeX in the text: {text!r}" for text in found["raw_tex"]]
+    out += [f"output wider than its box: {text!r}" for text in found["overflowing"]]
     expected = expected_outputs(docname)
     if expected is not None:
         if len(expected) != len(found["cells"]):
@@ -254,3 +258,47 @@ def test_page(docname: str, origin: str, browser: BrowserContext) -> None:
         page.close()
     problems += content_problems(docname, found, origin)
     assert not problems, f"{docname}:\n  " + "\n  ".join(problems)
+
+
+#: "Figure 2.3", "Table A.1": the number a caption shows.
+_CAPTION_NUMBER = re.compile(r'<span class="caption-number">(Figure|Table) ([^<]*?)\s*</span>'
+                             r'<span class="caption-text">([^<]*)')
+
+
+def test_one_thesis_number_per_figure_and_table() -> None:
+    """Each numbered figure and table shows its thesis number once (not again in the caption
+    text), and no number is given to two of them."""
+    seen: dict[str, str] = {}
+    problems = []
+    for path in sorted(HTML.rglob("*.html")):
+        if "_static" in path.parts or path.name == "genindex.html":
+            continue
+        for kind, number, text in _CAPTION_NUMBER.findall(path.read_text(encoding="utf-8")):
+            where = str(path.relative_to(HTML))
+            key = f"{kind} {number}"
+            if re.match(rf"\s*(Figures?|Fig\.|{kind})\s+[A-Z]?\d", text):
+                problems.append(f"{where}: {key} repeats a number in its caption: {text[:60]!r}")
+            if key in seen and seen[key] != where:
+                problems.append(f"{key} is in {seen[key]} and in {where}")
+            seen.setdefault(key, where)
+    assert len(seen) >= 40, f"only {len(seen)} numbered figures and tables: {sorted(seen)}"
+    assert not problems, "\n".join(problems)
+
+
+def test_report_opens_on_its_summary_and_filters_by_status(origin: str,
+                                                           browser: BrowserContext) -> None:
+    page = browser.new_page()
+    try:
+        page.goto(f"{origin}/book/reproduction_report.html", wait_until="load")
+        bottom = page.evaluate("document.querySelector('table.mbot-summary')"
+                               ".getBoundingClientRect().bottom")
+        assert bottom <= page.viewport_size["height"], f"summary ends at {bottom} px"
+        page.click('div.mbot-filter button[data-status="deviates"]')
+        shown = page.evaluate("""() => [...document.querySelectorAll('table.mbot-ledger tbody tr')]
+            .filter(r => r.offsetParent !== null)
+            .map(r => r.querySelector('.mbot-status').dataset.status)""")
+        total = page.evaluate("document.querySelectorAll("
+                              "'table.mbot-ledger .mbot-status[data-status=deviates]').length")
+    finally:
+        page.close()
+    assert shown and set(shown) == {"deviates"} and len(shown) == total
