@@ -39,7 +39,7 @@ sphinx:
     # mbotlib.presentation.viz serves the meshcat viewer script at _static/meshcat/ so that the 3-D scenes
     # of viz.show_in_book() render offline and reference it instead of inlining 0.8 MB each.
     extensions: [sphinx_togglebutton, sphinx_copybutton, myst_nb, jupyter_book, sphinx_comments,
-                 sphinx_external_toc, sphinx.ext.intersphinx, sphinx_design, sphinx_book_theme,
+                 sphinx_external_toc, sphinx.ext.intersphinx, sphinx.ext.autodoc, sphinx_design, sphinx_book_theme,
                  sphinxcontrib.bibtex, thesis_bibliography, thesis_numbers, sphinx-mathjax-offline, mbotlib.presentation.viz]
     mathjax_path: mathjax/tex-mml-chtml.js
     # pydata-sphinx-theme reads the colour mode from here; empty, a fresh browser logs

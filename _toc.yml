@@ -26,4 +26,5 @@ parts:
       - file: notebooks/appB_use_case
       - file: notebooks/appC_commands
       - file: notebooks/appD_scripts
+      - file: book/api
       - file: book/bibliography
