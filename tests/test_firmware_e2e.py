@@ -16,8 +16,8 @@ READY_POSE_IN_LIMITS = [15, 30, 0, 90, 0, 60]
 
 @pytest.fixture(scope="module")
 def sim():
-    with Simulator() as port:
-        yield port
+    with Simulator() as simulator:
+        yield simulator.port
 
 
 @pytest.fixture

@@ -14,6 +14,11 @@ size_t uart_bridge_queued(const uart_bridge_t *bridge)
 	return (bridge->head + BRIDGE_INPUT_CAPACITY - bridge->tail) % BRIDGE_INPUT_CAPACITY;
 }
 
+size_t uart_bridge_space(const uart_bridge_t *bridge)
+{
+	return BRIDGE_INPUT_CAPACITY - 1 - uart_bridge_queued(bridge);
+}
+
 /* The receive-complete interrupt is level-triggered on the ATmega328P: it fires again as long as
  * unread bytes remain.  simavr latches it per raise, so while the FIFO holds bytes this re-raises
  * it every few cycles (and keeps simavr's read-rate throttle disarmed, see pump()). */
@@ -46,7 +51,10 @@ static avr_cycle_count_t pump(avr_t *avr, avr_cycle_count_t when, void *param)
 	bridge->tail = (bridge->tail + 1) % BRIDGE_INPUT_CAPACITY;
 	const unsigned unread = (unsigned)(uart->input.write + uart_fifo_fifo_size - uart->input.read) &
 	                        (uart_fifo_fifo_size - 1);
-	if (unread >= FIFO_OVERRUN_LEVEL) {
+	const int lost = unread >= FIFO_OVERRUN_LEVEL;
+	if (bridge->received)
+		bridge->received(bridge->received_context, byte, lost);
+	if (lost) {
 		bridge->rx_overruns++;
 	} else {
 		/* Into the FIFO directly, readable at once as on the ATmega328P: simavr's own input
@@ -71,10 +79,11 @@ static avr_cycle_count_t pump(avr_t *avr, avr_cycle_count_t when, void *param)
 size_t uart_bridge_send(uart_bridge_t *bridge, const uint8_t *data, size_t length)
 {
 	size_t accepted = 0;
-	while (accepted < length && uart_bridge_queued(bridge) < BRIDGE_INPUT_CAPACITY - 1) {
+	while (accepted < length && uart_bridge_space(bridge)) {
 		bridge->pending[bridge->head] = data[accepted++];
 		bridge->head = (bridge->head + 1) % BRIDGE_INPUT_CAPACITY;
 	}
+	bridge->host_bytes += accepted;
 	if (accepted && !bridge->pumping) {
 		bridge->pumping = 1;
 		avr_cycle_timer_register(bridge->avr, 1, pump, bridge);

@@ -6,6 +6,8 @@
  *    here bytes arrive at the line rate whatever the firmware does, and a byte that finds
  *    the MCU's receive FIFO full is lost and counted, as on the real ATmega328P;
  *  - bytes sent before the receiver is enabled would be dropped: they wait until RXEN;
+ *  - the queue to the line is bounded, and uart_bridge_send says how much it took, so that the
+ *    host side can stop reading its input while the queue is full (backpressure);
  *  - simavr makes a received byte readable only a byte time after it arrived, and throttles
  *    reads to one per byte time: here bytes go into the FIFO readable at once, and a byte that
  *    completes while the two-byte FIFO is full is lost (and counted), as on the real USART.
@@ -22,6 +24,8 @@
 #define BRIDGE_INPUT_CAPACITY 65536
 
 typedef void (*bridge_output_t)(void *context, uint8_t byte);
+/* A host byte completed on the receive line: into the FIFO, or `lost` (the FIFO was full). */
+typedef void (*bridge_received_t)(void *context, uint8_t byte, int lost);
 
 typedef struct {
 	avr_t *avr;
@@ -32,13 +36,18 @@ typedef struct {
 	int pumping, level_pumping;
 	bridge_output_t output;
 	void *context;
+	bridge_received_t received;  /* optional (the trace) */
+	void *received_context;
+	uint64_t host_bytes;         /* accepted by uart_bridge_send */
 	uint64_t rx_bytes, tx_bytes, rx_overruns;
 	avr_cycle_count_t last_rx_cycle, last_tx_cycle;
 } uart_bridge_t;
 
 int uart_bridge_attach(uart_bridge_t *bridge, avr_t *avr, bridge_output_t output, void *context);
-/* Queue host bytes for the MCU; returns how many were accepted. */
+/* Queue host bytes for the MCU; returns how many were accepted (at most uart_bridge_space()). */
 size_t uart_bridge_send(uart_bridge_t *bridge, const uint8_t *data, size_t length);
+/* Bytes queued for the line, and the room left for more. */
 size_t uart_bridge_queued(const uart_bridge_t *bridge);
+size_t uart_bridge_space(const uart_bridge_t *bridge);
 
 #endif

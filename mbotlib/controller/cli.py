@@ -1,12 +1,7 @@
-"""``mbot``: the robot controller from the command line, on hardware or in simulation.
+"""The ``mbot`` command: the robot controller from the command line, on hardware or simulated.
 
-    mbot --port /dev/ttyUSB0 joints 15 30 0 90 0 60
-    mbot --sim status
-    mbot --sim                      # an interactive prompt: type commands, `!` stops
-
-Commands: help, status, base Q1 Q2 Q3, upper Q4 Q5 Q6, joints Q1..Q6, joint J Q, offsets,
-calibrate J OFFSET, stop, resume, reset, send LINE.  Angles in degrees.  The exit status is 0
-when the controller answered ``ok``, 1 on an ``error:`` reply, 2 on a usage or connection error.
+``mbot --help`` explains it; :data:`EPILOG` is that text.  The exit status is 0 when the
+controller answered ``ok``, 1 on an ``error:`` reply, 2 on a usage or connection error.
 """
 
 from __future__ import annotations
@@ -17,37 +12,81 @@ import sys
 from collections.abc import Callable, Iterator
 from typing import TextIO
 
+import numpy as np
+
 from . import protocol
+from ..data import scalar
 from .client import MBot, MBotError, MBotTimeout
 from .sim import Simulator, SimulatorError
 
-#: command name -> (number of arguments, wire text built from them)
-COMMANDS: dict[str, tuple[int, Callable[..., str]]] = {
-    "help": (0, protocol.help_command),
-    "status": (0, lambda: protocol.STATUS_QUERY),
-    "base": (3, protocol.base_joints_command),
-    "upper": (3, protocol.upper_joints_command),
-    "joints": (6, lambda *q: protocol.all_joints_command(q)),
-    "joint": (2, lambda j, q: protocol.one_joint_command(int(j), q)),
-    "offsets": (0, protocol.show_offsets_command),
-    "calibrate": (2, lambda j, v: protocol.write_offset_command(int(j), v)),
+DESCRIPTION = "mbot: the robot controller from the command line, on hardware or simulated."
+
+#: command name -> (argument parsers, wire text built from the parsed arguments); a joint
+#: number is an integer, as the firmware reads it (`a1.5` is an error there too)
+COMMANDS: dict[str, tuple[tuple[Callable[[str], float], ...], Callable[..., str]]] = {
+    "help": ((), protocol.help_command),
+    "status": ((), lambda: protocol.STATUS_QUERY),
+    "base": ((float,) * 3, protocol.base_joints_command),
+    "upper": ((float,) * 3, protocol.upper_joints_command),
+    "joints": ((float,) * 6, lambda *q: protocol.all_joints_command(q)),
+    "joint": ((int, float), protocol.one_joint_command),
+    "offsets": ((), protocol.show_offsets_command),
+    "calibrate": ((int, float), protocol.write_offset_command),
 }
 REALTIME = {"stop": protocol.STOP, "resume": protocol.RESUME, "reset": protocol.RESET,
             "!": protocol.STOP, "~": protocol.RESUME}
 
+EPILOG = """\
+examples:
+  mbot --port /dev/ttyUSB0 joints 15 30 0 90 0 60
+  mbot --sim status
+  mbot --sim                      an interactive prompt: type commands, `!` stops
+  mbot help                       this command list (no controller needed)
+
+commands (angles in degrees, joints 1 to 6):
+  help                 the controller's help text (G0)
+  status               positions, targets, velocities, faults (?)
+  base Q1 Q2 Q3        joints 1-3 (G1)
+  upper Q4 Q5 Q6       joints 4-6 (G2)
+  joints Q1 ... Q6     all six joints (G3)
+  joint J Q            one joint (G4)
+  offsets              the calibration offsets (G5)
+  calibrate J OFFSET   write joint J's calibration offset to the EEPROM (G6)
+  stop, resume, reset  the real-time bytes !, ~ and Ctrl-X, written before anything else
+  send LINE            one raw command, e.g. send 'G5;'
+
+--sim starts a fresh simulated controller for each call, a power-up with the arm at rest at
+--pose (default: the middle of the joint limits).  Its EEPROM lasts for the call unless
+--eeprom FILE keeps it.  G6 refuses an offset that would move a joint's reading outside its
+limits (error:9), so calibrate at a pose that leaves room for the offset.
+
+exit status: 0 on ok, 1 on an error: reply, 2 on a usage or connection error."""
+
 
 def parse_arguments(argv: list[str] | None) -> argparse.Namespace:
-    parser = argparse.ArgumentParser(prog="mbot", description=__doc__.split("\n\n")[0],
-                                     formatter_class=argparse.RawDescriptionHelpFormatter,
-                                     epilog=__doc__.split("\n\n", 1)[1])
-    where = parser.add_mutually_exclusive_group(required=True)
+    parser = argparse.ArgumentParser(prog="mbot", description=DESCRIPTION, epilog=EPILOG,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    where = parser.add_mutually_exclusive_group()
     where.add_argument("--port", help="serial port of the controller")
-    where.add_argument("--sim", action="store_true", help="start the simulated controller")
+    where.add_argument("--sim", action="store_true", help="start a simulated controller")
     parser.add_argument("--timeout", type=float, default=2.0, help="reply timeout [s]")
     parser.add_argument("--eeprom", help="with --sim: the file that keeps the EEPROM")
+    parser.add_argument("--pose", help="with --sim: the initial joint angles Q1,...,Q6 [deg]")
     parser.add_argument("command", nargs="?", help="see below; none for the interactive prompt")
     parser.add_argument("args", nargs="*", help="the command's arguments")
-    return parser.parse_args(argv)
+    options = parser.parse_args(argv)
+    if options.port is None and not options.sim and options.command != "help":
+        parser.error("one of --port or --sim is required (except for `mbot help`)")
+    if not options.sim and (options.eeprom or options.pose):
+        parser.error("--eeprom and --pose go with --sim")
+    if options.pose is not None:
+        try:
+            options.pose = [float(q) for q in options.pose.split(",")]
+        except ValueError:
+            parser.error(f"--pose: expected 6 comma-separated angles, got {options.pose!r}")
+        if len(options.pose) != protocol.JOINTS:
+            parser.error(f"--pose: expected 6 comma-separated angles, got {len(options.pose)}")
+    return options
 
 
 def wire_text(command: str, args: list[str]) -> str:
@@ -59,13 +98,14 @@ def wire_text(command: str, args: list[str]) -> str:
     if command not in COMMANDS:
         raise ValueError(f"unknown command {command!r}; commands: "
                          f"{', '.join([*COMMANDS, *REALTIME, 'send'])}")
-    count, build = COMMANDS[command]
-    if len(args) != count:
-        raise ValueError(f"{command} takes {count} argument(s), got {len(args)}")
+    types, build = COMMANDS[command]
+    if len(args) != len(types):
+        raise ValueError(f"{command} takes {len(types)} argument(s), got {len(args)}")
     try:
-        values = [float(a) for a in args]
+        values = [kind(a) for kind, a in zip(types, args, strict=True)]
     except ValueError:
-        raise ValueError(f"{command}: arguments must be numbers, got {args}") from None
+        expected = ", ".join("an integer" if kind is int else "a number" for kind in types)
+        raise ValueError(f"{command}: expected {expected}; got {' '.join(args)}") from None
     return build(*values)
 
 
@@ -98,11 +138,18 @@ def interactive(bot: MBot, stdin: TextIO, out: TextIO) -> int:
     return status
 
 
+def middle_of_the_limits() -> list[float]:
+    """The pose a --sim controller starts at [deg]: the middle of the first-octant limits."""
+    middle = (scalar("first_octant_lower").si + scalar("first_octant_upper").si) / 2
+    return [float(q) for q in np.round(np.degrees(middle), 3)]
+
+
 @contextlib.contextmanager
 def _connection(options: argparse.Namespace) -> Iterator[MBot]:
     if options.sim:
-        with Simulator(eeprom=options.eeprom, speed=1.0) as port:
-            with MBot(port, options.timeout) as bot:
+        pose = options.pose if options.pose is not None else middle_of_the_limits()
+        with Simulator(eeprom=options.eeprom, pose=pose, speed=1.0) as simulator:
+            with MBot(simulator.port, options.timeout) as bot:
                 yield bot
     else:
         with MBot(options.port, options.timeout) as bot:
@@ -113,6 +160,9 @@ def main(argv: list[str] | None = None, stdin: TextIO | None = None,
          out: TextIO | None = None) -> int:
     options = parse_arguments(argv)
     out = out or sys.stdout
+    if options.command == "help" and options.port is None and not options.sim:
+        out.write(EPILOG + "\n")
+        return 0
     try:
         if options.command is not None and options.command not in REALTIME:
             wire_text(options.command, options.args)  # validate before connecting
@@ -120,10 +170,7 @@ def main(argv: list[str] | None = None, stdin: TextIO | None = None,
             if options.command is None:
                 return interactive(bot, stdin or sys.stdin, out)
             return run_one(bot, options.command, options.args, out)
-    except (ValueError, protocol.ProtocolError) as error:
-        print(f"mbot: {error}", file=sys.stderr)
-        return 2
-    except (MBotTimeout, MBotError, SimulatorError, OSError) as error:
+    except (ValueError, MBotTimeout, MBotError, SimulatorError, OSError) as error:
         print(f"mbot: {error}", file=sys.stderr)
         return 2
 

@@ -3,18 +3,21 @@
 ``MBot(port)`` works the same on the hardware's USB serial port and on the pty of the simulated
 controller (:class:`mbotlib.controller.sim.Simulator`)::
 
-    with Simulator() as port, MBot(port) as bot:
+    with Simulator() as simulator, MBot(simulator.port) as bot:
         bot.joints([15, 30, 0, 90, 0, 60])
         print(bot.status().positions)
 
 :meth:`MBot.send` returns the raw reply and never raises on an ``error:`` reply; the command
-methods raise :class:`MBotError`, which carries the error code.
+methods raise :class:`MBotError`, which carries the error code.  Opening the port sends
+nothing: the handshake (:meth:`MBot.synchronize`) comes before the first command that awaits a
+reply, so that :meth:`MBot.stop` on a fresh connection puts the stop byte on the line first,
+even when the controller is too busy to answer.
 """
 
 from __future__ import annotations
 
 import time
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 
 import numpy as np
 import serial
@@ -43,14 +46,14 @@ class MBotTimeout(TimeoutError):
 
 
 class MBot:
-    """A connection to the robot controller."""
+    """A connection to the robot controller (the handshake waits for the first command)."""
 
     def __init__(self, port: str, timeout: float = 2.0, baudrate: int = BAUD_RATE) -> None:
         if timeout <= 0:
             raise ValueError(f"timeout must be positive, got {timeout!r}")
         self.timeout = timeout
         self._serial = serial.Serial(port, baudrate=baudrate, timeout=min(timeout, 0.05))
-        self.synchronize()
+        self._synchronized = False
 
     # --- connection ------------------------------------------------------------------------
     def close(self) -> None:
@@ -71,6 +74,7 @@ class MBot:
             self._drain(quiet)
             self._serial.write(b";")
             if self._read_reply(";") == "ok\r\n" and not self._drain(quiet):
+                self._synchronized = True
                 return
         raise MBotTimeout(f"could not synchronize with the controller within {self.timeout} s")
 
@@ -92,7 +96,7 @@ class MBot:
         """Send one command (``G0;``) and return its raw reply, whatever it is.
 
         Never raises on an ``error:`` reply; raises :class:`MBotTimeout` when no terminal
-        line arrives within the timeout.
+        line arrives within the timeout.  The first command of a connection synchronizes first.
         """
         data = line.encode("latin-1")
         stripped = data.rstrip(b"\r\n")
@@ -100,11 +104,13 @@ class MBot:
         ended = stripped.endswith(b";") or (stripped != data and body.strip(b" \t"))
         if not ended or any(c in body for c in b";\r\n"):
             raise ValueError(f"send() takes one command ended by ';' (or a line end), got {line!r}")
+        if not self._synchronized:
+            self.synchronize()
         self._serial.write(data)
         return self._read_reply(line)
 
     def write_bytes(self, data: bytes) -> None:
-        """Write raw bytes (no reply is awaited): for real-time bytes and tests."""
+        """Write raw bytes at once (no handshake, no reply awaited): real-time bytes, tests."""
         self._serial.write(data)
 
     def read_reply(self) -> str:
@@ -192,7 +198,8 @@ class MBot:
         return protocol.parse_limits(self.help())
 
     def stop(self) -> None:
-        """Immediate stop: one real-time byte; the joints hold where they are."""
+        """Immediate stop: one real-time byte, written at once (on a fresh connection, before
+        any handshake); the joints hold where they are."""
         self._serial.write(protocol.STOP)
 
     def resume(self) -> None:
@@ -203,14 +210,28 @@ class MBot:
         """Drop any partial command, clear latched faults and the stop, hold the position."""
         self._serial.write(protocol.RESET)
 
-    def wait_until_idle(self, timeout: float = 5.0, interval: float = 0.01) -> Status:
-        """Poll the status until every joint is within 0.25 deg of its target."""
+    def wait_for(self, condition: Callable[[Status], bool], timeout: float = 5.0,
+                 interval: float = 0.01, what: str = "the condition") -> Status:
+        """Poll the status every ``interval`` [s] until ``condition(status)`` holds, and return
+        that status; raise :class:`MBotTimeout` if it does not within ``timeout`` [s]."""
         deadline = time.monotonic() + timeout
         while True:
             status = self.status()
-            if status.state in ("idle", "stop", "fault") or time.monotonic() > deadline:
-                if status.state != "idle":
-                    raise MBotTimeout(f"the controller is {status.state!r}, not idle, "
-                                      f"after {timeout} s: {status}")
+            if condition(status):
                 return status
+            if time.monotonic() > deadline:
+                raise MBotTimeout(f"{what} did not hold within {timeout} s: {status}")
             time.sleep(interval)
+
+    def wait_until_idle(self, timeout: float = 5.0, interval: float = 0.01) -> Status:
+        """Poll the status until the controller reports ``idle`` (no streamed segment left and
+        every joint within 0.25 deg of its target) and return that status.
+
+        Raises :class:`MBotTimeout` as soon as it reports ``stop`` or ``fault`` (states it does
+        not leave by itself), or if it is not idle within ``timeout`` [s].
+        """
+        status = self.wait_for(lambda s: s.state in ("idle", "stop", "fault"), timeout, interval,
+                               "idle")
+        if status.state != "idle":
+            raise MBotTimeout(f"the controller is {status.state!r}, not idle: {status}")
+        return status

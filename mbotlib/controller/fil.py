@@ -179,22 +179,14 @@ def run_stream(port: str, t_knots: ArrayLike, knots_deg: ArrayLike, joint: int =
     """Stream knots for ``joint`` (the other joints hold) to the controller on ``port`` (the
     simulator's or the hardware's) through :class:`MBot`, wait until the controller has run
     every segment, and return its status then.  The first knot is where the joint is held."""
-    import time
-
     knots = np.asarray(knots_deg, dtype=float)
     with MBot(port, timeout=timeout) as bot:
         held = bot.status().targets
         q = np.repeat(held[None], knots.size, axis=0)
         q[:, joint - 1] = knots
         bot.stream(t_knots, q)
-        deadline = time.monotonic() + timeout
-        status = bot.status()
-        while status.queued:
-            if time.monotonic() > deadline:
-                raise TimeoutError(f"the stream did not finish within {timeout} s")
-            time.sleep(0.005)
-            status = bot.status()
-        return status
+        return bot.wait_for(lambda status: not status.queued, timeout, interval=0.005,
+                            what="the stream's end")
 
 
 # --- the two sides on one time base ----------------------------------------------------

@@ -1,10 +1,10 @@
 """The robot controller firmware on a simulated ATmega328P (simavr), for notebooks and tests.
 
-:class:`Simulator` builds the firmware and the harness when needed (``make -C firmware sim``),
-starts the harness on a pty and yields the port path, so that code is the same for the
-hardware and the simulation::
+:class:`Simulator` builds the firmware and the harness when needed (``make -C firmware sim``)
+and starts the harness on a pty; its ``port`` is the path to open, so that code is the same for
+the hardware and the simulation::
 
-    with Simulator() as port, MBot(port) as bot:
+    with Simulator() as simulator, MBot(simulator.port) as bot:
         bot.status()
 
 :func:`run_script` runs the harness in its deterministic stdin/stdout mode: the replies and the
@@ -140,6 +140,7 @@ class Trace:
     reset: NDArray[np.int64]          # (r, 3) cycle, joint 0..5, command
     outer: NDArray[np.int64]          # (p,) cycles at which an outer period starts (probe PB1)
     stream: NDArray[np.int64]         # (s, 2) cycle, level of "a streamed segment runs" (PC1)
+    received: NDArray[np.int64]       # (u, 3) cycle a host byte completed on the line, byte, lost
 
     @property
     def tick_time(self) -> NDArray[np.float64]:
@@ -154,7 +155,7 @@ class Trace:
 def read_trace(path: str | os.PathLike[str]) -> Trace:
     """Parse a harness trace file."""
     ticks: list[list[float]] = []
-    events: dict[str, list[list[int]]] = {"s": [], "d": [], "r": [], "o": [], "q": []}
+    events: dict[str, list[list[int]]] = {"s": [], "d": [], "r": [], "o": [], "q": [], "u": []}
     for line in Path(path).read_text().splitlines():
         if not line or line.startswith("#"):
             continue
@@ -168,7 +169,7 @@ def read_trace(path: str | os.PathLike[str]) -> Trace:
     t = np.array(ticks).reshape(-1, 13)
     e = {k: np.array(v, dtype=np.int64).reshape(-1, 3) for k, v in events.items()}
     return Trace(t[:, 0].astype(np.int64), t[:, 1:7], t[:, 7:13], e["s"], e["d"], e["r"],
-                 e["o"][:, 0], e["q"][:, [0, 2]])
+                 e["o"][:, 0], e["q"][:, [0, 2]], e["u"])
 
 
 def _options(plant: str, pose: Sequence[float] | None, sensor_offset: Sequence[float] | None,
@@ -198,11 +199,12 @@ def _options(plant: str, pose: Sequence[float] | None, sensor_offset: Sequence[f
 
 
 class Simulator:
-    """The simulated controller on a pty: ``with Simulator() as port: ...``.
+    """The simulated controller on a pty: ``with Simulator() as simulator: MBot(simulator.port)``.
 
-    ``eeprom`` is the file that persists the EEPROM (a fresh temporary one by default);
-    :meth:`restart` power-cycles the controller with the same EEPROM.  After the ``with``
-    block, :attr:`report` holds the harness's counters (simulated time, UART bytes, probe-pin
+    The ``with`` block stops the harness however it ends.  ``eeprom`` is the file that persists
+    the EEPROM (a fresh temporary one by default; the harness writes it before it forwards the
+    reply that follows a change); :meth:`restart` power-cycles the controller with the same
+    EEPROM, :meth:`kill` cuts its power.  After the ``with`` block, :attr:`report` holds the harness's counters (simulated time, UART bytes, probe-pin
     cycle counts of the control tick) and, with ``trace=True``, :attr:`trace` what it recorded.
     ``speed`` throttles to that multiple of real time (default: as fast as the host allows).
     ``sensor_faults`` are ``(joint, kind, from_ms[, duration_ms])``; ``drives`` replaces
@@ -255,10 +257,14 @@ class Simulator:
         return stream.readline().decode().strip() if ready else ""
 
     def stop(self) -> None:
+        """End the harness (it exits at the end of its stdin) and collect its report and trace."""
         if self._process is None:
             return
         assert self._process.stdin is not None
-        self._process.stdin.close()  # the harness exits at the end of its stdin
+        try:
+            self._process.stdin.close()
+        except BrokenPipeError:  # (it is gone already: killed)
+            pass
         try:
             self._process.wait(timeout=10)
         except subprocess.TimeoutExpired:
@@ -274,13 +280,21 @@ class Simulator:
         if trace.exists():
             self.trace = read_trace(trace)
 
+    def kill(self) -> None:
+        """A power cut: SIGKILL, no orderly exit (what the EEPROM file holds is what survives).
+        :meth:`stop` then cleans up (no report is written)."""
+        if self._process is not None:
+            self._process.kill()
+            self._process.wait()
+
     def restart(self) -> str:
         """Power-cycle: stop, and start again with the same EEPROM file; returns the new port."""
         self.stop()
         return self.start()
 
-    def __enter__(self) -> str:
-        return self.start()
+    def __enter__(self) -> Simulator:
+        self.start()
+        return self
 
     def __exit__(self, *exc: object) -> None:
         self.stop()

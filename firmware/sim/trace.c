@@ -1,0 +1,44 @@
+#include "trace.h"
+
+#include <errno.h>
+#include <string.h>
+
+#include "harness.h"
+
+void trace_open(trace_t *trace, const char *path, avr_t *avr, plant_t *plant)
+{
+	trace->avr = avr;
+	trace->plant = plant;
+	trace->file = fopen(path, "w");
+	if (!trace->file)
+		fail("cannot write %s: %s", path, strerror(errno));
+	fprintf(trace->file, "# mbot_sim trace: t,cycle,theta1..6 [rad],omega1..6 [rad/s] | "
+	                     "s,cycle,joint,frame | d,cycle,channel,code | r,cycle,joint,command | "
+	                     "o,cycle,0,1 (outer period) | q,cycle,0,level (stream running) | "
+	                     "u,cycle,byte,lost (host byte received)\n");
+}
+
+void trace_close(trace_t *trace)
+{
+	if (trace->file && fclose(trace->file) != 0)
+		fail("cannot write the trace: %s", strerror(errno));
+	trace->file = NULL;
+}
+
+void trace_tick(trace_t *trace, avr_cycle_count_t now)
+{
+	plant_advance(trace->plant, (double)now / F_CPU);
+	fprintf(trace->file, "t,%llu", (unsigned long long)now);
+	for (int j = 0; j < PLANT_JOINTS; j++)
+		fprintf(trace->file, ",%.17g", trace->plant->angle[j]);
+	for (int j = 0; j < PLANT_JOINTS; j++)
+		fprintf(trace->file, ",%.17g", plant_speed(trace->plant, j));
+	fputc('\n', trace->file);
+}
+
+void trace_event(void *context, char kind, int channel, unsigned value)
+{
+	trace_t *trace = context;
+	fprintf(trace->file, "%c,%llu,%d,%u\n", kind, (unsigned long long)trace->avr->cycle, channel,
+	        value);
+}

@@ -1,0 +1,240 @@
+"""The simavr harness itself: its options, its EEPROM file, its pty's flow control, and the
+immediate stop timed from the host's first byte to the firmware acting on it (simulated time,
+cycle exact from the trace)."""
+
+import os
+import signal
+import subprocess
+import time
+
+import numpy as np
+import pytest
+
+from mbotlib.controller import protocol, sim
+from mbotlib.controller.cli import main as mbot_main
+from mbotlib.controller.client import MBot
+
+#: One byte on the 57600 baud line, 8N1: 10 bit times [s].
+BYTE_TIME = 10 / 57600
+CONTROL_PERIOD = 800e-6
+#: The firmware latches the stop in the receive interrupt, decides the hold at the end of the
+#: next control tick (whose interrupt entry leads its sampling instant by 32 us, during which
+#: the receive interrupt waits) and controls to it from the tick after that.
+STOP_BOUND = 2 * CONTROL_PERIOD + 32e-6
+
+
+def _harness(*args, **kwargs):
+    elf = sim.build_firmware()
+    return subprocess.run([str(sim.HARNESS), *args, str(elf)], capture_output=True, text=True,
+                          timeout=60, **kwargs)
+
+
+# --- options ------------------------------------------------------------------------------
+
+def test_help_lists_the_options():
+    sim.build_firmware()
+    result = subprocess.run([str(sim.HARNESS), "--help"], capture_output=True, text=True,
+                            timeout=10)
+    assert result.returncode == 0
+    for option in ("--pty", "--eeprom", "--speed", "--until-signal", "--trace", "--report"):
+        assert option in result.stdout
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--speed", "abc"], "--speed"), (["--speed", "-1"], "--speed"), (["--speed", "1x"], "--speed"),
+    (["--max-ms", "ten"], "--max-ms"), (["--quiet-ms", "-5"], "--quiet-ms"),
+    (["--quiet-ms", "nan"], "--quiet-ms"), (["--bogus"], "usage"),
+])
+def test_bad_options_are_errors(args, message):
+    result = _harness(*args, input="")
+    assert result.returncode == 2, result
+    assert message in result.stderr
+
+
+def test_no_leftover_profiler():
+    """MBOT_PROFILE used to switch on a profiler that wrote to a fixed path and crashed at exit."""
+    result = _harness("--plant", "hold", input="?;\n", env={**os.environ, "MBOT_PROFILE": "1"})
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.endswith("ok\n")
+
+
+def test_until_signal_runs_with_stdin_at_its_end(tmp_path):
+    """Started in the background (stdin at its end), --until-signal keeps running and serving
+    its pty until SIGTERM, and then exits cleanly with its report."""
+    elf = sim.build_firmware()
+    report = tmp_path / "report.json"
+    process = subprocess.Popen([str(sim.HARNESS), "--pty", "--until-signal", "--plant", "hold",
+                                "--report", str(report), str(elf)],
+                               stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE, text=True)
+    try:
+        port = process.stdout.readline().split()[1]
+        time.sleep(0.3)
+        assert process.poll() is None
+        with MBot(port) as bot:
+            assert bot.status().state == "idle"
+        process.send_signal(signal.SIGTERM)
+        assert process.wait(timeout=10) == 0
+    finally:
+        if process.poll() is None:
+            process.kill()
+            process.wait()
+    assert report.exists()
+
+
+# --- EEPROM: `ok` means persisted ---------------------------------------------------------
+
+@pytest.mark.parametrize("seed", range(3))
+def test_a_kill_right_after_ok_keeps_the_offset(tmp_path, seed):
+    """G6's `ok` reaches the host only once the harness has written its EEPROM file: killed
+    (SIGKILL, no orderly exit) the instant the reply arrives, the new offset is there."""
+    rng = np.random.default_rng(seed)
+    eeprom = tmp_path / "eeprom.bin"
+    expected = np.zeros(6)
+    for _ in range(4):
+        joint = int(rng.integers(1, 7))
+        offset = round(float(rng.uniform(-5, 5)), 3)
+        simulator = sim.Simulator(eeprom=eeprom, plant="hold", pose=[20] * 6)
+        simulator.start()
+        try:
+            with MBot(simulator.port) as bot:
+                bot.status()
+                bot.calibrate(joint, offset)
+                simulator.kill()
+        finally:
+            simulator.stop()
+        expected[joint - 1] = offset
+        lines = sim.run_script(["G5;\n"], plant="hold", pose=[20] * 6,
+                               eeprom=eeprom).output.splitlines()
+        assert protocol.parse_offsets(lines[0]).tolist() == expected.tolist()
+
+
+# --- the pty's flow control ---------------------------------------------------------------
+
+@pytest.mark.parametrize("seed, size", [(0, 200_000), (1, 80_000)])
+def test_a_flood_is_delivered_or_counted(seed, size):
+    """200,000 host bytes at once (and, with another seed, 80,000: beyond the harness's 64 KiB
+    queue either way) and then a G4: the harness stops reading the pty while its
+    queue to the UART is full (the host's writes block, as on a real serial link), so every
+    byte reaches the UART, the G4 gets its answer, and a loss would be counted."""
+    rng = np.random.default_rng(seed)
+    printable = np.array([b for b in range(0x20, 0x7F) if b not in b";!~?"], dtype=np.uint8)
+    flood = bytes(rng.choice(printable, size))
+    tail = b";G4 a1 b5;"
+    simulator = sim.Simulator(plant="hold", pose=[20] * 6)
+    simulator.start()
+    try:
+        with MBot(simulator.port, timeout=90) as bot:
+            bot.status()
+            sizes = rng.integers(1, 20_000, 40)
+            chunks = np.split(np.frombuffer(flood, np.uint8), np.cumsum(sizes)[np.cumsum(sizes) < len(flood)])
+            for chunk in chunks:
+                bot.write_bytes(chunk.tobytes())
+            bot.write_bytes(tail)
+            assert bot.read_reply() == "error:10 line too long\r\n"
+            assert bot.read_reply() == "ok\r\n"
+            assert bot.status().targets[0] == 5
+    finally:
+        simulator.stop()
+    uart = simulator.report["uart"]
+    assert uart["host_bytes"] >= len(flood) + len(tail)
+    assert uart["rx_bytes"] + uart["rx_overruns"] == uart["host_bytes"]  # none unaccounted
+    assert uart["rx_overruns"] == 0 and uart["tx_dropped"] == 0
+
+
+# --- the immediate stop -------------------------------------------------------------------
+
+def _first_after(trace, command):
+    """Index into trace.received of the first byte after the last copy of ``command``."""
+    data = bytes(trace.received[:, 1].astype(np.uint8))
+    index = data.rfind(command.encode())
+    assert index >= 0, f"{command!r} never reached the MCU"
+    return index + len(command)
+
+
+def _stop_latency(trace, after_cycle):
+    """Simulated time [s] from the first stop byte completed on the line after ``after_cycle``
+    to the drives stopping: the sampling instant of the first tick that controls to the held
+    position (the tick in which the "a streamed segment runs" probe PC1 falls; the hold itself
+    is decided at the end of the tick before it, the first tick after the byte's interrupt)."""
+    received = trace.received
+    stops = received[(received[:, 1] == ord("!")) & (received[:, 0] > after_cycle)]
+    assert stops.size, "no stop byte reached the MCU"
+    delivered = int(stops[0, 0])
+    falls = trace.stream[(trace.stream[:, 1] == 0) & (trace.stream[:, 0] > delivered), 0]
+    assert falls.size, "the stream never stopped"
+    held = trace.tick_cycle[trace.tick_cycle <= falls[0]][-1]
+    return (held - delivered) / sim.F_CPU
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_mbot_stop_stops_a_busy_controller_within_a_tick(seed, capsys):
+    """The main loop is busy (a G7 waiting for queue space behind eight long segments, on a
+    firmware that blocks there; or answering at once on one that does not): `mbot stop` opens
+    the port and writes `!` before anything else, and the drives stop within STOP_BOUND of the
+    byte's arrival (the harness reads its pty more often than once a byte time, so that the
+    host's byte waits in the pty no longer than it would take on the wire)."""
+    rng = np.random.default_rng(seed)
+    simulator = sim.Simulator(trace=True)
+    simulator.start()
+    try:
+        with MBot(simulator.port, timeout=3) as bot:
+            for k in range(8):
+                target = [float(v) for v in rng.uniform(5, 40, 6)]
+                bot.segment(target, float(rng.uniform(20, 40)), more=True)
+            ninth = protocol.segment_command([10] * 6, 1.0)
+            bot.write_bytes(ninth.encode())
+            time.sleep(float(rng.uniform(0.0, 0.05)))
+            started = time.monotonic()
+            assert mbot_main(["--port", simulator.port, "--timeout", "1", "stop"]) == 0
+            assert time.monotonic() - started < 0.5
+            protocol.parse_reply(bot.read_reply())  # the waiting G7's answer
+            assert bot.status().state == "stop"
+    finally:
+        simulator.stop()
+    trace = simulator.trace
+    g7_end = _first_after(trace, ninth)
+    # the first byte of the stop's connection is the stop byte itself: no handshake before it
+    assert trace.received[g7_end, 1] == ord("!")
+    latency = _stop_latency(trace, trace.received[g7_end - 1, 0])
+    print(f"seed {seed}: stop byte on the line -> drives stopping {latency * 1e6:.1f} us")
+    assert latency <= STOP_BOUND
+    assert simulator.report["host_poll_cycles"] / sim.F_CPU <= BYTE_TIME
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_mbot_stop_method_during_a_long_move(seed):
+    """A long streamed move: a new connection's MBot(port).stop() writes `!` first (the
+    handshake waits until a reply is needed), and the drives stop within STOP_BOUND."""
+    rng = np.random.default_rng(seed)
+    simulator = sim.Simulator(trace=True)
+    simulator.start()
+    try:
+        with MBot(simulator.port, timeout=3) as bot:
+            move = protocol.segment_command([float(v) for v in rng.uniform(30, 40, 6)], 30.0)
+            bot.command(move)
+            time.sleep(float(rng.uniform(0.05, 0.2)))
+            with MBot(simulator.port, timeout=3) as other:
+                other.stop()
+                assert other.status().state == "stop"
+    finally:
+        simulator.stop()
+    trace = simulator.trace
+    move_end = _first_after(trace, move)
+    assert trace.received[move_end, 1] == ord("!")
+    assert _stop_latency(trace, trace.received[move_end - 1, 0]) <= STOP_BOUND
+
+
+def test_simulator_is_a_context_with_a_port():
+    """`with Simulator() as s` gives the object (its .port, .report); a failing block still
+    stops the harness."""
+    with pytest.raises(RuntimeError, match="inside"):
+        with sim.Simulator(plant="hold") as simulator:
+            assert isinstance(simulator.port, str)
+            with MBot(simulator.port) as bot:
+                bot.status()
+            process = simulator._process
+            raise RuntimeError("inside")
+    assert process.poll() is not None and simulator.port is None
+    assert simulator.report["uart"]["rx_bytes"] > 0
+
