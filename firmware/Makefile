@@ -50,7 +50,7 @@ HOST_FLAGS := -std=c++14 -Wall -Wextra -Werror -O1 -g -fsanitize=address,undefin
 FUZZ_CXX := clang++
 FUZZ_FLAGS := -std=c++14 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
 
-SIM_CFLAGS := -std=gnu11 -O2 -Wall -Wextra $(shell pkg-config --cflags simavr 2>/dev/null || echo -I/usr/include/simavr)
+SIM_CFLAGS := -std=gnu11 -O2 -Wall -Wextra -DF_CPU=$(F_CPU) $(shell pkg-config --cflags simavr 2>/dev/null || echo -I/usr/include/simavr)
 SIM_LIBS := $(shell pkg-config --libs simavr 2>/dev/null || echo -lsimavr) -lutil -lm
 SIM_SRC := $(wildcard sim/*.c)
 SIM_HEADERS := $(wildcard sim/*.h)

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from mbotlib import control, data, dynamics
-from mbotlib.controller import fil, protocol, sim
+from mbotlib.controller import fil, firmware, protocol, sim
 from mbotlib.drive import DriveStepper, identified_parameters
 
 
@@ -58,7 +58,7 @@ def test_plant_file_comes_from_data(tmp_path):
 def test_firmware_constants_are_the_data_coefficients():
     """The firmware's Eq. (101)-(102) constants are the printed ones, which are the ZOH
     coefficients our design computes from data/, rounded as printed."""
-    c = fil.firmware_constants()
+    c = firmware.firmware_constants()
     designed = control.DifferenceEquation.from_tf(control.thesis_cascade(800e-6, 3.2e-3).velocity,
                                                    digits=4)
     assert c["kInnerGain"] == pytest.approx(designed.b[0])

@@ -10,7 +10,7 @@ import time
 import numpy as np
 import pytest
 
-from mbotlib.controller import protocol, sim
+from mbotlib.controller import fil, firmware, protocol, sim
 from mbotlib.controller.cli import main as mbot_main
 from mbotlib.controller.client import MBot
 
@@ -238,3 +238,14 @@ def test_simulator_is_a_context_with_a_port():
     assert process.poll() is not None and simulator.port is None
     assert simulator.report["uart"]["rx_bytes"] > 0
 
+
+
+def test_the_host_reads_the_firmware_s_numbers():
+    """The clock, the DAC's mid-scale and the sensor's bits come from the firmware's source."""
+    c = firmware.firmware_constants()
+    run = sim.run_script(["?;\n"], plant="hold")
+    assert run.report["f_cpu"] == firmware.F_CPU == sim.F_CPU
+    assert firmware.dac_volts([0, c["kDacMidScale"]]).tolist() == [-sim.SUPPLY_VOLTAGE, 0.0]
+    assert firmware.sensor_counts(0xFFFF) == 2 ** c["kSensorBits"] - 1
+    assert firmware.sub_counts_per_turn() == 2 ** c["kSensorBits"] * c["kSubCountsPerCount"]
+    assert protocol.OUTER_PERIOD == pytest.approx(fil.outer_period(), abs=1e-15)

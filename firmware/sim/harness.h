@@ -2,7 +2,10 @@
 #ifndef MBOT_SIM_HARNESS_H
 #define MBOT_SIM_HARNESS_H
 
-#define F_CPU 16000000u
+/* The MCU's clock [Hz], the firmware's (the Makefile passes -DF_CPU to both builds). */
+#ifndef F_CPU
+#error "F_CPU comes from the Makefile, as for the firmware"
+#endif
 
 /* Print "mbot_sim: <message>" on stderr and exit with status 2. */
 void fail(const char *format, ...) __attribute__((noreturn, format(printf, 1, 2)));

@@ -27,7 +27,7 @@ void report_write(const char *path, avr_t *avr, const uart_bridge_t *bridge,
 	FILE *f = fopen(path, "w");
 	if (!f)
 		fail("cannot write %s: %s", path, strerror(errno));
-	fprintf(f, "{\n  \"f_cpu\": %u,\n  \"cycles\": %llu,\n  \"simulated_s\": %.6f,\n", F_CPU,
+	fprintf(f, "{\n  \"f_cpu\": %lu,\n  \"cycles\": %llu,\n  \"simulated_s\": %.6f,\n", (unsigned long)F_CPU,
 	        (unsigned long long)avr->cycle, (double)avr->cycle / F_CPU);
 	fprintf(f, "  \"host_poll_cycles\": %u,\n", host->poll_cycles);
 	/* the bit rate the firmware configured: F_CPU / (8 or 16 x (UBRR + 1)) */

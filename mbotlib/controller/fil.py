@@ -9,7 +9,6 @@ filter read from ``coefficients.h``, its anti-windup, its 14-bit quantization, i
 output delay, and exactly the reference its streamed segments produce
 (:func:`stream_reference`) -- in floating point.
 
-* :func:`firmware_constants`: the numbers of ``firmware/mbot/src/core/coefficients.h``;
 * :func:`firmware_cascade`, :func:`firmware_velocity_filter`: the firmware's controller;
 * :func:`stream_knots`, :func:`stream_reference`: a trajectory as G7 segments, and what the
   firmware makes of them (an exact integer replica);
@@ -20,9 +19,7 @@ output delay, and exactly the reference its streamed segments produce
 from __future__ import annotations
 
 import math
-import re
 from dataclasses import dataclass
-from functools import cache
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -31,11 +28,11 @@ from .. import control
 from . import protocol
 from .client import MBot
 from ..drive import Drive
-from .sim import F_CPU, FIRMWARE_DIR, PLANT_STEP, SUPPLY_VOLTAGE, Trace
+from .firmware import (F_CPU, SUPPLY_VOLTAGE, dac_volts, firmware_constants, sensor_counts,
+                       sub_counts_per_turn)
+from .sim import PLANT_STEP, Trace
 
 Array = NDArray[np.float64]
-
-COEFFICIENTS_H = FIRMWARE_DIR / "mbot" / "src" / "core" / "coefficients.h"
 
 #: How closely the firmware in the loop and :func:`firmware_loop` must agree on a trajectory:
 #: max and RMS of the angle difference [rad].  They run the same equations, one in fixed point
@@ -47,14 +44,6 @@ COEFFICIENTS_H = FIRMWARE_DIR / "mbot" / "src" / "core" / "coefficients.h"
 #: and 2.5 mrad RMS (the Chapter 6 notebook recomputes that envelope).
 AGREEMENT_TOLERANCE = 6e-3
 AGREEMENT_RMS = 2.5e-3
-
-
-@cache
-def firmware_constants() -> dict[str, float]:
-    """The literal constants of ``coefficients.h`` (``constexpr ... kName = <number>;``), so
-    that the Python model uses the firmware's numbers, not copies of them."""
-    pattern = re.compile(r"constexpr\s+\w+\s+(k\w+)\s*=\s*([-+]?[0-9.]+(?:e[-+]?\d+)?)[fuUL]*\s*;")
-    return {name: float(value) for name, value in pattern.findall(COEFFICIENTS_H.read_text())}
 
 
 def firmware_cascade() -> control.Cascade:
@@ -88,9 +77,6 @@ def outer_period() -> float:
 
 
 # --- streamed trajectories -------------------------------------------------------------
-
-SUB_COUNTS_PER_TURN = 2**22
-
 
 def _scale_rounded(value: int, numerator: int, denominator: int) -> int:
     """``round(value * numerator / denominator)``, half away from zero (robot.cpp)."""
@@ -167,7 +153,7 @@ def stream_reference(start_counts: int, knots_deg: ArrayLike, t_knots: ArrayLike
         target = end
     samples += [target] * (extra + 1)
     feedforward += [0] * (extra + 1)
-    unit = 2 * math.pi / SUB_COUNTS_PER_TURN
+    unit = 2 * math.pi / sub_counts_per_turn()
     velocity_unit = unit / (c["kInnerPeriodUs"] * 1e-6)
     n = len(samples)
     time = np.arange(n, dtype=np.float64) * period_us * 1e-6
@@ -235,9 +221,10 @@ def fil_response(trace: Trace, joint: int = 1) -> FilResponse:
     t0 = grid(ticks[:1])[0] * PLANT_STEP
     return FilResponse(time=grid(ticks) * PLANT_STEP - t0, theta=trace.theta[first:, j],
                        omega=trace.omega[first:, j], voltage_time=dacs[:, 0] / F_CPU - t0,
-                       voltage=(dacs[:, 2] - 2048.0) * SUPPLY_VOLTAGE / 2048, compute_delay=delay,
-                       theta0=float(trace.theta[first, j]), start_counts=int(held[-1, 2]) & 0x3FFF,
-                       counts=frames[:n, 2] & 0x3FFF, codes=dacs[:n, 2])
+                       voltage=dac_volts(dacs[:, 2]), compute_delay=delay,
+                       theta0=float(trace.theta[first, j]),
+                       start_counts=int(sensor_counts(held[-1, 2])),
+                       counts=sensor_counts(frames[:n, 2]), codes=dacs[:n, 2])
 
 
 def firmware_loop(drive: Drive, reference: StreamReference, theta0: float,

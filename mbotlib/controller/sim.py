@@ -34,23 +34,18 @@ import numpy as np
 from numpy.typing import NDArray
 
 from . import protocol
-from ..data import scalar
 from ..drive import Drive, DriveStepper, identified_parameters
 from ..dynamics import mean_joint_inertia
+from .firmware import F_CPU, FIRMWARE_DIR, SUPPLY_VOLTAGE, dac_volts
 
-FIRMWARE_DIR = Path(__file__).resolve().parents[2] / "firmware"
 BUILD_DIR = FIRMWARE_DIR / "build"
 ELF = BUILD_DIR / "mbot.elf"
 HARNESS = BUILD_DIR / "mbot_sim"
 SIZE_FILE = BUILD_DIR / "size.txt"
 PLANTS = ("drive", "hold")
 SENSOR_FAULTS = ("parity", "flag", "disconnect")
-#: The simulated MCU's clock [Hz] (the harness's F_CPU).
-F_CPU = 16_000_000
 #: The plant's integration step [s]: 80 steps per 800 µs control period.
 PLANT_STEP = 10e-6
-#: The supply that bounds the drive voltage [V] (§5.3).
-SUPPLY_VOLTAGE = scalar("drive_supply_voltage").si
 
 
 class SimulatorError(RuntimeError):
@@ -149,7 +144,7 @@ class Trace:
     def voltage(self, channel: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """The drive voltage of ``channel`` as written: (update times [s], volts)."""
         rows = self.dac[self.dac[:, 1] == channel]
-        return rows[:, 0] / F_CPU, (rows[:, 2] - 2048.0) * SUPPLY_VOLTAGE / 2048.0
+        return rows[:, 0] / F_CPU, dac_volts(rows[:, 2])
 
 
 def read_trace(path: str | os.PathLike[str]) -> Trace:
