@@ -34,21 +34,16 @@ TARGET_JITTER = 0.01
 def host_load(seconds: float) -> dict:
     """Commands and status queries from MBot, back to back, for ``seconds`` of wall time."""
     poses = ([30, 20, 20, 45, 45, 45], [60, 40, 40, 80, 80, 80], [10, 5, 5, 20, 20, 20])
-    simulator = Simulator()
-    port = simulator.start()
-    try:
-        with MBot(port) as bot:
-            end = time.monotonic() + seconds
-            k = 0
-            while time.monotonic() < end:
-                bot.joints(poses[k % 3])
-                for _ in range(3):
-                    bot.status()
-                bot.segment([20 + k % 40, 10, 10, 30, 30, 30], 0.0256)
+    with Simulator() as simulator, MBot(simulator.port) as bot:
+        end = time.monotonic() + seconds
+        k = 0
+        while time.monotonic() < end:
+            bot.joints(poses[k % 3])
+            for _ in range(3):
                 bot.status()
-                k += 1
-    finally:
-        simulator.stop()
+            bot.segment([20 + k % 40, 10, 10, 30, 30, 30], 0.0256)
+            bot.status()
+            k += 1
     return simulator.report
 
 

@@ -8,8 +8,8 @@ import pytest
 from mbotlib.controller import protocol
 from mbotlib.controller.cli import main as mbot_main
 from mbotlib.controller.client import MBot, MBotError
-from mbotlib.data import scalar
 from mbotlib.controller.sim import Simulator, run_script
+from mbotlib.data import scalar
 
 READY_POSE_IN_LIMITS = [15, 30, 0, 90, 0, 60]
 
@@ -154,21 +154,17 @@ def test_a_sensor_fault_stops_its_drive_and_the_others_hold(kind, detail):
 def test_sensor_fault_detail_link_reset_and_recovery():
     """A transient fault (flag latched for 5 ms): the link reset clears it once its cause is
     gone, the link is back (link:0) but the fault stays latched until Ctrl-X; then it moves."""
-    simulator = Simulator(sensor_faults=[(2, "flag", 50.0, 5.0)], trace=True)  # (at rest)
-    port = simulator.start()
-    try:
-        with MBot(port) as bot:
-            status = _wait_for(bot, "fault")
-            for _ in range(20):
-                status = bot.status()
-            assert status.fault_detail == {2: "error flag"} and status.link_down == 0
-            bot.reset()
-            bot.synchronize()
-            _wait_for(bot, "idle")
-            bot.joint(2, 10)
-            assert bot.wait_until_idle(timeout=5).positions[1] == pytest.approx(10, abs=0.25)
-    finally:
-        simulator.stop()
+    with (Simulator(sensor_faults=[(2, "flag", 50.0, 5.0)], trace=True) as simulator,  # (at rest)
+          MBot(simulator.port) as bot):
+        status = _wait_for(bot, "fault")
+        for _ in range(20):
+            status = bot.status()
+        assert status.fault_detail == {2: "error flag"} and status.link_down == 0
+        bot.reset()
+        bot.synchronize()
+        _wait_for(bot, "idle")
+        bot.joint(2, 10)
+        assert bot.wait_until_idle(timeout=5).positions[1] == pytest.approx(10, abs=0.25)
     resets = simulator.trace.reset
     assert resets.shape[0] >= 5 and np.all(resets[:, 1] == 1)  # joint 2's sensor, 0x4001 ...
     assert np.all(resets[:, 2] == 0x4001)
@@ -181,19 +177,15 @@ def test_sensor_fault_detail_link_reset_and_recovery():
 
 
 def test_calibration_persists_across_a_reset(tmp_path):
-    simulator = Simulator(eeprom=tmp_path / "eeprom.bin", pose=[20] * 6)
-    port = simulator.start()
-    try:
-        with MBot(port) as bot:
+    with Simulator(eeprom=tmp_path / "eeprom.bin", pose=[20] * 6) as simulator:
+        with MBot(simulator.port) as bot:
             assert "calibration default" in bot.status().flag_names
             bot.calibrate(1, 2.5)
             bot.calibrate(6, -3)
-        port = simulator.restart()  # a power cycle: a new MCU, the same EEPROM
-        with MBot(port) as bot:
+        simulator.restart()  # a power cycle: a new MCU, the same EEPROM
+        with MBot(simulator.port) as bot:
             assert bot.offsets().tolist() == [2.5, 0, 0, 0, 0, -3]
             assert "calibration default" not in bot.status().flag_names
-    finally:
-        simulator.stop()
     assert simulator.report["probe"]["ticks"] > 10
 
 

@@ -94,15 +94,11 @@ def test_a_kill_right_after_ok_keeps_the_offset(tmp_path, seed):
     for _ in range(4):
         joint = int(rng.integers(1, 7))
         offset = round(float(rng.uniform(-5, 5)), 3)
-        simulator = sim.Simulator(eeprom=eeprom, plant="hold", pose=[20] * 6)
-        simulator.start()
-        try:
+        with sim.Simulator(eeprom=eeprom, plant="hold", pose=[20] * 6) as simulator:
             with MBot(simulator.port) as bot:
                 bot.status()
                 bot.calibrate(joint, offset)
                 simulator.kill()
-        finally:
-            simulator.stop()
         expected[joint - 1] = offset
         lines = sim.run_script(["G5;\n"], plant="hold", pose=[20] * 6,
                                eeprom=eeprom).output.splitlines()
@@ -121,21 +117,16 @@ def test_a_flood_is_delivered_or_counted(seed, size):
     printable = np.array([b for b in range(0x20, 0x7F) if b not in b";!~?"], dtype=np.uint8)
     flood = bytes(rng.choice(printable, size))
     tail = b";G4 a1 b5;"
-    simulator = sim.Simulator(plant="hold", pose=[20] * 6)
-    simulator.start()
-    try:
+    with sim.Simulator(plant="hold", pose=[20] * 6) as simulator:
         with MBot(simulator.port, timeout=90) as bot:
             bot.status()
-            sizes = rng.integers(1, 20_000, 40)
-            chunks = np.split(np.frombuffer(flood, np.uint8), np.cumsum(sizes)[np.cumsum(sizes) < len(flood)])
-            for chunk in chunks:
+            cuts = np.cumsum(rng.integers(1, 20_000, 40))
+            for chunk in np.split(np.frombuffer(flood, np.uint8), cuts[cuts < len(flood)]):
                 bot.write_bytes(chunk.tobytes())
             bot.write_bytes(tail)
             assert bot.read_reply() == "error:10 line too long\r\n"
             assert bot.read_reply() == "ok\r\n"
             assert bot.status().targets[0] == 5
-    finally:
-        simulator.stop()
     uart = simulator.report["uart"]
     assert uart["host_bytes"] >= len(flood) + len(tail)
     assert uart["rx_bytes"] + uart["rx_overruns"] == uart["host_bytes"]  # none unaccounted
@@ -168,18 +159,16 @@ def _stop_latency(trace, after_cycle):
 
 
 @pytest.mark.parametrize("seed", range(3))
-def test_mbot_stop_stops_a_busy_controller_within_a_tick(seed, capsys):
+def test_mbot_stop_stops_a_busy_controller(seed):
     """The main loop is busy (a G7 waiting for queue space behind eight long segments, on a
     firmware that blocks there; or answering at once on one that does not): `mbot stop` opens
     the port and writes `!` before anything else, and the drives stop within STOP_BOUND of the
     byte's arrival (the harness reads its pty more often than once a byte time, so that the
     host's byte waits in the pty no longer than it would take on the wire)."""
     rng = np.random.default_rng(seed)
-    simulator = sim.Simulator(trace=True)
-    simulator.start()
-    try:
+    with sim.Simulator(trace=True) as simulator:
         with MBot(simulator.port, timeout=3) as bot:
-            for k in range(8):
+            for _ in range(8):
                 target = [float(v) for v in rng.uniform(5, 40, 6)]
                 bot.segment(target, float(rng.uniform(20, 40)), more=True)
             ninth = protocol.segment_command([10] * 6, 1.0)
@@ -190,8 +179,6 @@ def test_mbot_stop_stops_a_busy_controller_within_a_tick(seed, capsys):
             assert time.monotonic() - started < 0.5
             protocol.parse_reply(bot.read_reply())  # the waiting G7's answer
             assert bot.status().state == "stop"
-    finally:
-        simulator.stop()
     trace = simulator.trace
     g7_end = _first_after(trace, ninth)
     # the first byte of the stop's connection is the stop byte itself: no handshake before it
@@ -207,9 +194,7 @@ def test_mbot_stop_method_during_a_long_move(seed):
     """A long streamed move: a new connection's MBot(port).stop() writes `!` first (the
     handshake waits until a reply is needed), and the drives stop within STOP_BOUND."""
     rng = np.random.default_rng(seed)
-    simulator = sim.Simulator(trace=True)
-    simulator.start()
-    try:
+    with sim.Simulator(trace=True) as simulator:
         with MBot(simulator.port, timeout=3) as bot:
             move = protocol.segment_command([float(v) for v in rng.uniform(30, 40, 6)], 30.0)
             bot.command(move)
@@ -217,8 +202,6 @@ def test_mbot_stop_method_during_a_long_move(seed):
             with MBot(simulator.port, timeout=3) as other:
                 other.stop()
                 assert other.status().state == "stop"
-    finally:
-        simulator.stop()
     trace = simulator.trace
     move_end = _first_after(trace, move)
     assert trace.received[move_end, 1] == ord("!")

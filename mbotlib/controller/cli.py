@@ -14,8 +14,8 @@ from typing import TextIO
 
 import numpy as np
 
-from . import protocol
 from ..data import scalar
+from . import protocol
 from .client import MBot, MBotError, MBotTimeout
 from .sim import Simulator, SimulatorError
 
@@ -152,6 +152,7 @@ def _connection(options: argparse.Namespace) -> Iterator[MBot]:
             with MBot(simulator.port, options.timeout) as bot:
                 yield bot
     else:
+        assert options.port is not None  # (parse_arguments: --port or --sim)
         with MBot(options.port, options.timeout) as bot:
             yield bot
 

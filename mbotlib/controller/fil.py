@@ -2,7 +2,8 @@
 and the same discrete cascaded loop in Python (§6.4, Fig. 6.8).
 
 The firmware (``firmware/``) runs Eq. (101)-(102) in fixed point on 14-bit sensor readings and
-writes 12-bit DAC codes; the harness steps the drives of :func:`mbotlib.controller.sim.harness_drives`.
+writes 12-bit DAC codes; the harness steps the drives of
+:func:`mbotlib.controller.sim.harness_drives`.
 :func:`firmware_loop` runs the identical loop in Python -- the same drive and friction model
 (:class:`mbotlib.drive.DriveStepper`, same step), the firmware's coefficients and velocity
 filter read from ``coefficients.h``, its anti-windup, its 14-bit quantization, its sampling-to-
@@ -25,11 +26,17 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .. import control
+from ..drive import Drive
 from . import protocol
 from .client import MBot
-from ..drive import Drive
-from .firmware import (F_CPU, SUPPLY_VOLTAGE, dac_volts, firmware_constants, sensor_counts,
-                       sub_counts_per_turn)
+from .firmware import (
+    F_CPU,
+    SUPPLY_VOLTAGE,
+    dac_volts,
+    firmware_constants,
+    sensor_counts,
+    sub_counts_per_turn,
+)
 from .sim import PLANT_STEP, Trace
 
 Array = NDArray[np.float64]

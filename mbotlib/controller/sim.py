@@ -33,9 +33,9 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from . import protocol
 from ..drive import Drive, DriveStepper, identified_parameters
 from ..dynamics import mean_joint_inertia
+from . import protocol
 from .firmware import F_CPU, FIRMWARE_DIR, SUPPLY_VOLTAGE, dac_volts
 
 BUILD_DIR = FIRMWARE_DIR / "build"
@@ -102,7 +102,8 @@ def write_plant_file(path: str | os.PathLike[str], drives: Sequence[Drive] | Non
         raise ValueError(f"the harness has 6 drives, got {len(drives)}")
     if not (math.isfinite(step) and step > 0):
         raise ValueError(f"step must be a positive time, got {step!r}")
-    lines = ["# mbot_sim plant parameters, written by mbotlib.controller.sim.write_plant_file from data/",
+    lines = ["# mbot_sim plant parameters, written by mbotlib.controller.sim.write_plant_file "
+             "from data/",
              "# (mbotlib.drive: Table 5.1 identified from Appendix A, Eq. (84); do not edit)",
              f"step {step!r}", f"supply {SUPPLY_VOLTAGE!r}"]
     for j, drive in enumerate(drives, start=1):
@@ -199,8 +200,9 @@ class Simulator:
     The ``with`` block stops the harness however it ends.  ``eeprom`` is the file that persists
     the EEPROM (a fresh temporary one by default; the harness writes it before it forwards the
     reply that follows a change); :meth:`restart` power-cycles the controller with the same
-    EEPROM, :meth:`kill` cuts its power.  After the ``with`` block, :attr:`report` holds the harness's counters (simulated time, UART bytes, probe-pin
-    cycle counts of the control tick) and, with ``trace=True``, :attr:`trace` what it recorded.
+    EEPROM, :meth:`kill` cuts its power.  After the ``with`` block, :attr:`report` holds the
+    harness's counters (simulated time, UART bytes, probe-pin cycle counts of the control tick)
+    and, with ``trace=True``, :attr:`trace` what it recorded.
     ``speed`` throttles to that multiple of real time (default: as fast as the host allows).
     ``sensor_faults`` are ``(joint, kind, from_ms[, duration_ms])``; ``drives`` replaces
     :func:`harness_drives`.
