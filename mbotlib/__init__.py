@@ -14,7 +14,7 @@ One concept per module:
 Two layers sit on top of these and are never imported by them:
 
 * ``controller``: the firmware's side (Chapter 5 and Appendix C): ``protocol``, ``client``,
-  ``sim`` (the simavr harness), ``fil`` (firmware in the loop), ``cli`` (the ``mbot`` command);
+  ``firmware`` (its numbers, from its source), ``sim`` (the simavr harness), ``fil`` (firmware in the loop), ``cli`` (the ``mbot`` command);
 * ``presentation``: what the book shows: ``plotting``, ``diagrams``, ``viz`` (meshcat).
 
 All quantities are SI (m, kg, s, rad) unless a name says otherwise.

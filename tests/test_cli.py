@@ -1,9 +1,6 @@
 """The ``mbot`` command: argument checks before any connection, the offline command list,
 calibration on the simulated controller, and the real-time commands without a handshake."""
 
-import subprocess
-import sys
-
 import pytest
 
 from mbotlib.controller import cli
@@ -34,9 +31,11 @@ def test_help_needs_no_controller(capsys):
     assert exit_.value.code == 2
 
 
-def test_description_is_plain_text():
-    text = subprocess.run([sys.executable, "-m", "mbotlib.controller.cli", "--help"],
-                          capture_output=True, text=True, timeout=60).stdout
+def test_description_is_plain_text(capsys):
+    with pytest.raises(SystemExit) as exit_:
+        cli.main(["--help"])
+    assert exit_.value.code == 0
+    text = capsys.readouterr().out
     assert text.startswith("usage: mbot")
     for markup in ("``", ":func:", ":class:", ":data:", "::\n"):
         assert markup not in text

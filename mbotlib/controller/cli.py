@@ -33,8 +33,10 @@ COMMANDS: dict[str, tuple[tuple[Callable[[str], float], ...], Callable[..., str]
     "offsets": ((), protocol.show_offsets_command),
     "calibrate": ((int, float), protocol.write_offset_command),
 }
-REALTIME = {"stop": protocol.STOP, "resume": protocol.RESUME, "reset": protocol.RESET,
-            "!": protocol.STOP, "~": protocol.RESUME}
+#: the real-time commands: written before anything else on the port (no handshake)
+REALTIME: dict[str, Callable[[MBot], None]] = {"stop": MBot.stop, "resume": MBot.resume,
+                                               "reset": MBot.reset, "!": MBot.stop,
+                                               "~": MBot.resume}
 
 EPILOG = """\
 examples:
@@ -111,7 +113,7 @@ def wire_text(command: str, args: list[str]) -> str:
 
 def run_one(bot: MBot, command: str, args: list[str], out: TextIO) -> int:
     if command in REALTIME:
-        bot.write_bytes(REALTIME[command])
+        REALTIME[command](bot)
         return 0
     reply = protocol.parse_reply(bot.send(wire_text(command, args)))
     out.write(reply.raw.replace("\r\n", "\n"))
@@ -149,6 +151,7 @@ def _connection(options: argparse.Namespace) -> Iterator[MBot]:
     if options.sim:
         pose = options.pose if options.pose is not None else middle_of_the_limits()
         with Simulator(eeprom=options.eeprom, pose=pose, speed=1.0) as simulator:
+            assert simulator.port is not None  # (a running simulator has a port)
             with MBot(simulator.port, options.timeout) as bot:
                 yield bot
     else:

@@ -28,7 +28,7 @@ from . import protocol
 from .protocol import ErrorCode, Reply, Status
 
 #: §5.5: "a serial (RS232) interface at 57600[bps]".
-BAUD_RATE = int(scalar("baud_rate").value)
+BAUD_RATE = int(scalar("baud_rate").si)
 
 
 class MBotError(RuntimeError):
@@ -199,16 +199,21 @@ class MBot:
 
     def stop(self) -> None:
         """Immediate stop: one real-time byte, written at once (on a fresh connection, before
-        any handshake); the joints hold where they are."""
-        self._serial.write(protocol.STOP)
+        any handshake) and drained to the line before this returns; the joints hold where they
+        are."""
+        self._realtime(protocol.STOP)
 
     def resume(self) -> None:
         """Accept motion commands again after a stop."""
-        self._serial.write(protocol.RESUME)
+        self._realtime(protocol.RESUME)
 
     def reset(self) -> None:
         """Drop any partial command, clear latched faults and the stop, hold the position."""
-        self._serial.write(protocol.RESET)
+        self._realtime(protocol.RESET)
+
+    def _realtime(self, byte: bytes) -> None:
+        self._serial.write(byte)
+        self._serial.flush()  # (tcdrain: on the line, not in a driver buffer, when we return)
 
     def wait_for(self, condition: Callable[[Status], bool], timeout: float = 5.0,
                  interval: float = 0.01, what: str = "the condition") -> Status:
