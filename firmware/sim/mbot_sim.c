@@ -231,13 +231,15 @@ static void run_pty(const char *path, int watch_stdin)
 	printf("PTY %s\n", path);
 	fflush(stdout);
 	while (run_cycles(HOST_POLL_CYCLES)) {
-		/* backpressure: the pty is read only while the queue to the line has room */
+		/* backpressure: the pty is read only while the queue to the line has room for a whole
+		 * buffer (a full queue then drains by 4 KiB before the next read, instead of waking
+		 * the writer for every byte that leaves: the queue still holds 15 s of line time) */
 		const size_t space = uart_bridge_space(&sim.bridge);
-		fds[0].events = space ? POLLIN : 0;
+		fds[0].events = space >= sizeof buffer ? POLLIN : 0;
 		if (poll(fds, watch_stdin ? 2 : 1, 0) <= 0)
 			continue;
 		if (fds[0].revents & POLLIN) {
-			const ssize_t n = read(sim.host.fd, buffer, space < sizeof buffer ? space : sizeof buffer);
+			const ssize_t n = read(sim.host.fd, buffer, sizeof buffer);
 			if (n > 0 && uart_bridge_send(&sim.bridge, buffer, (size_t)n) != (size_t)n)
 				fail("the UART queue refused bytes it had room for");
 		}
