@@ -25,7 +25,8 @@ import time
 
 from mbotlib.controller import protocol
 from mbotlib.controller.client import MBot
-from mbotlib.controller.sim import F_CPU, Simulator, run_script, serial_load_script, tick_us
+from mbotlib.controller.firmware import clock_hz
+from mbotlib.controller.sim import Simulator, run_script, serial_load_script, tick_us
 
 TARGET_WORST_US = 200.0
 TARGET_JITTER = 0.01
@@ -67,7 +68,7 @@ def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="shorter runs")
     args = parser.parse_args(argv)
-    print(f"ATmega328P at {F_CPU / 1e6:.0f} MHz, six joints, "
+    print(f"ATmega328P at {clock_hz() / 1e6:.0f} MHz, six joints, "
           "drive plant (mbotlib.controller.sim.harness_drives)")
     idle = run_script([protocol.all_joints_command([20] * 6) + "\n"],
                       quiet_ms=300 if args.quick else 1000)

@@ -155,7 +155,7 @@ def _stop_latency(trace, after_cycle):
     falls = trace.stream[(trace.stream[:, 1] == 0) & (trace.stream[:, 0] > delivered), 0]
     assert falls.size, "the stream never stopped"
     held = trace.tick_cycle[trace.tick_cycle <= falls[0]][-1]
-    return (held - delivered) / sim.F_CPU
+    return (held - delivered) / firmware.clock_hz()
 
 
 @pytest.mark.parametrize("seed", range(3))
@@ -186,7 +186,7 @@ def test_mbot_stop_stops_a_busy_controller(seed):
     latency = _stop_latency(trace, trace.received[g7_end - 1, 0])
     print(f"seed {seed}: stop byte on the line -> drives stopping {latency * 1e6:.1f} us")
     assert latency <= STOP_BOUND
-    assert simulator.report["host_poll_cycles"] / sim.F_CPU <= BYTE_TIME
+    assert simulator.report["host_poll_cycles"] / firmware.clock_hz() <= BYTE_TIME
 
 
 @pytest.mark.parametrize("seed", range(3))
@@ -227,7 +227,7 @@ def test_the_host_reads_the_firmware_s_numbers():
     """The clock, the DAC's mid-scale and the sensor's bits come from the firmware's source."""
     c = firmware.firmware_constants()
     run = sim.run_script(["?;\n"], plant="hold")
-    assert run.report["f_cpu"] == firmware.F_CPU == sim.F_CPU
+    assert run.report["f_cpu"] == firmware.clock_hz()
     assert firmware.dac_volts([0, c["kDacMidScale"]]).tolist() == [-sim.SUPPLY_VOLTAGE, 0.0]
     assert firmware.sensor_counts(0xFFFF) == 2 ** c["kSensorBits"] - 1
     assert firmware.sub_counts_per_turn() == 2 ** c["kSensorBits"] * c["kSubCountsPerCount"]

@@ -30,8 +30,8 @@ from ..drive import Drive
 from . import protocol
 from .client import MBot
 from .firmware import (
-    F_CPU,
     SUPPLY_VOLTAGE,
+    clock_hz,
     dac_volts,
     firmware_constants,
     sensor_counts,
@@ -216,7 +216,7 @@ def fil_response(trace: Trace, joint: int = 1) -> FilResponse:
     ticks = trace.tick_cycle[first:]
 
     def grid(cycles: NDArray[np.int64]) -> Array:  # the plant's step index (plant.c)
-        return np.floor(cycles / F_CPU / PLANT_STEP + 1e-9)
+        return np.floor(cycles / clock_hz() / PLANT_STEP + 1e-9)
 
     frames = trace.sensor[(trace.sensor[:, 1] == j) & (trace.sensor[:, 0] >= ticks[0])]
     dacs = trace.dac[(trace.dac[:, 1] == j) & (trace.dac[:, 0] >= ticks[0])]
@@ -227,7 +227,7 @@ def fil_response(trace: Trace, joint: int = 1) -> FilResponse:
     held = trace.sensor[(trace.sensor[:, 1] == j) & (trace.sensor[:, 0] < start)]
     t0 = grid(ticks[:1])[0] * PLANT_STEP
     return FilResponse(time=grid(ticks) * PLANT_STEP - t0, theta=trace.theta[first:, j],
-                       omega=trace.omega[first:, j], voltage_time=dacs[:, 0] / F_CPU - t0,
+                       omega=trace.omega[first:, j], voltage_time=dacs[:, 0] / clock_hz() - t0,
                        voltage=dac_volts(dacs[:, 2]), compute_delay=delay,
                        theta0=float(trace.theta[first, j]),
                        start_counts=int(sensor_counts(held[-1, 2])),

@@ -1,8 +1,10 @@
 """The firmware's own numbers, read from its source, so that the host side never repeats them.
 
 :func:`firmware_constants` reads the literal constants of ``coefficients.h`` (the controller's
-coefficients, periods, filter shifts, the sensor's and the DAC's resolution); :data:`F_CPU` is
-the clock the firmware is built for (``firmware/Makefile``).  :func:`dac_volts` and
+coefficients, periods, filter shifts, the sensor's and the DAC's resolution);
+:func:`clock_hz` is the clock the firmware is built for (``firmware/Makefile``).  Both read the
+source when first asked, so that the rest of the package (``mbot --port``) works outside a
+clone.  :func:`dac_volts` and
 :func:`sensor_counts` decode what the harness traces on the SPI bus with those numbers.
 """
 
@@ -34,15 +36,14 @@ def firmware_constants() -> dict[str, float]:
     return {name: float(value) for name, value in pattern.findall(COEFFICIENTS_H.read_text())}
 
 
-def _clock() -> int:
+@cache
+def clock_hz() -> int:
+    """The MCU's clock [Hz] (``F_CPU`` of the Makefile, the harness's too): a trace's and a
+    report's cycles are of this clock."""
     match = re.search(r"^F_CPU\s*:=\s*(\d+)L?\s*$", MAKEFILE.read_text(), re.MULTILINE)
     if match is None:
         raise RuntimeError(f"{MAKEFILE}: no 'F_CPU := <Hz>' line")
     return int(match[1])
-
-
-#: The MCU's clock [Hz]: a trace's and a report's cycles are of this clock.
-F_CPU = _clock()
 
 
 def dac_volts(code: ArrayLike) -> NDArray[np.float64]:

@@ -36,7 +36,7 @@ from numpy.typing import NDArray
 from ..drive import Drive, DriveStepper, identified_parameters
 from ..dynamics import mean_joint_inertia
 from . import protocol
-from .firmware import F_CPU, FIRMWARE_DIR, SUPPLY_VOLTAGE, dac_volts
+from .firmware import FIRMWARE_DIR, SUPPLY_VOLTAGE, clock_hz, dac_volts
 
 BUILD_DIR = FIRMWARE_DIR / "build"
 ELF = BUILD_DIR / "mbot.elf"
@@ -140,12 +140,12 @@ class Trace:
 
     @property
     def tick_time(self) -> NDArray[np.float64]:
-        return self.tick_cycle / F_CPU
+        return self.tick_cycle / clock_hz()
 
     def voltage(self, channel: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """The drive voltage of ``channel`` as written: (update times [s], volts)."""
         rows = self.dac[self.dac[:, 1] == channel]
-        return rows[:, 0] / F_CPU, dac_volts(rows[:, 2])
+        return rows[:, 0] / clock_hz(), dac_volts(rows[:, 2])
 
 
 def read_trace(path: str | os.PathLike[str]) -> Trace:
