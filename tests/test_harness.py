@@ -51,6 +51,15 @@ def test_bad_options_are_errors(args, message):
     assert message in result.stderr
 
 
+@pytest.mark.parametrize("size", [0, 1023, 1025])
+def test_a_malformed_eeprom_file_is_an_error(tmp_path, size):
+    eeprom = tmp_path / "eeprom.bin"
+    eeprom.write_bytes(b"\xff" * size)
+    result = _harness("--eeprom", str(eeprom), "--plant", "hold", input="G5;\n")
+    assert result.returncode == 2 and "expected an EEPROM image of 1024 bytes" in result.stderr
+    assert eeprom.read_bytes() == b"\xff" * size  # left as it was
+
+
 def test_no_leftover_profiler():
     """MBOT_PROFILE used to switch on a profiler that wrote to a fixed path and crashed at exit."""
     result = _harness("--plant", "hold", input="?;\n", env={**os.environ, "MBOT_PROFILE": "1"})
