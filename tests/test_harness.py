@@ -1,5 +1,5 @@
 """The simavr harness itself: its options, its EEPROM file, its pty's flow control, and the
-immediate stop timed from the host's first byte to the firmware acting on it (simulated time,
+immediate stop timed from the stop byte on the line to the drives stopping (simulated time,
 cycle exact from the trace)."""
 
 import os
@@ -12,11 +12,11 @@ import pytest
 
 from mbotlib.controller import fil, firmware, protocol, sim
 from mbotlib.controller.cli import main as mbot_main
-from mbotlib.controller.client import MBot
+from mbotlib.controller.client import BAUD_RATE, MBot
 
-#: One byte on the 57600 baud line, 8N1: 10 bit times [s].
-BYTE_TIME = 10 / 57600
-CONTROL_PERIOD = 800e-6
+#: One byte on the line, 8N1: 10 bit times [s].
+BYTE_TIME = 10 / BAUD_RATE
+CONTROL_PERIOD = firmware.firmware_constants()["kInnerPeriodUs"] * 1e-6
 #: The firmware latches the stop in the receive interrupt, decides the hold at the end of the
 #: next control tick (whose interrupt entry leads its sampling instant by 32 us, during which
 #: the receive interrupt waits) and controls to it from the tick after that.
