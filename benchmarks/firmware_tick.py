@@ -25,7 +25,8 @@ import time
 
 from mbotlib.controller import protocol
 from mbotlib.controller.client import MBot
-from mbotlib.controller.sim import F_CPU, Simulator, run_script, serial_load_script, tick_us
+from mbotlib.controller.firmware import clock_hz
+from mbotlib.controller.sim import Simulator, run_script, serial_load_script, tick_us
 
 TARGET_WORST_US = 200.0
 TARGET_JITTER = 0.01
@@ -34,21 +35,16 @@ TARGET_JITTER = 0.01
 def host_load(seconds: float) -> dict:
     """Commands and status queries from MBot, back to back, for ``seconds`` of wall time."""
     poses = ([30, 20, 20, 45, 45, 45], [60, 40, 40, 80, 80, 80], [10, 5, 5, 20, 20, 20])
-    simulator = Simulator()
-    port = simulator.start()
-    try:
-        with MBot(port) as bot:
-            end = time.monotonic() + seconds
-            k = 0
-            while time.monotonic() < end:
-                bot.joints(poses[k % 3])
-                for _ in range(3):
-                    bot.status()
-                bot.segment([20 + k % 40, 10, 10, 30, 30, 30], 0.0256)
+    with Simulator() as simulator, MBot(simulator.port) as bot:
+        end = time.monotonic() + seconds
+        k = 0
+        while time.monotonic() < end:
+            bot.joints(poses[k % 3])
+            for _ in range(3):
                 bot.status()
-                k += 1
-    finally:
-        simulator.stop()
+            bot.segment([20 + k % 40, 10, 10, 30, 30, 30], 0.0256)
+            bot.status()
+            k += 1
     return simulator.report
 
 
@@ -72,7 +68,7 @@ def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="shorter runs")
     args = parser.parse_args(argv)
-    print(f"ATmega328P at {F_CPU / 1e6:.0f} MHz, six joints, "
+    print(f"ATmega328P at {clock_hz() / 1e6:.0f} MHz, six joints, "
           "drive plant (mbotlib.controller.sim.harness_drives)")
     idle = run_script([protocol.all_joints_command([20] * 6) + "\n"],
                       quiet_ms=300 if args.quick else 1000)
