@@ -5,12 +5,14 @@
     tools/notebook.py to-script NB.ipynb SRC.py        # notebook -> percent-format script
     tools/notebook.py execute NB.ipynb [...]           # run in place, keep compared outputs
 
-The committed notebooks keep only the outputs that nbval compares (cells marked
-``# NBVAL_CHECK_OUTPUT``); the book executes them afresh, so figures are not stored twice.
+The committed notebooks keep only the outputs that nbval compares (cells tagged
+``nbval-check-output`` in their metadata); the book executes them afresh, so figures are not
+stored twice.
 In a percent-format script, ``# %%`` starts a code cell and ``# %% [markdown]`` a markdown
 cell whose lines are ``# ``-prefixed; either header may end with the cell's metadata as a
 JSON object, e.g. ``# %% {"mystnb": {"figure": {"caption": "Figure 2.3: ...", "name": "fig-2-3"}}}``
-(a figure caption in the book) or ``# %% {"tags": ["hide-input"]}``.
+(a figure caption in the book), ``# %% {"tags": ["hide-input"]}`` or, for a cell whose output
+nbval compares, ``# %% {"tags": ["nbval-check-output"]}``.
 """
 
 from __future__ import annotations
@@ -23,7 +25,8 @@ from pathlib import Path
 import nbformat
 from nbclient import NotebookClient
 
-CHECK_MARK = "# NBVAL_CHECK_OUTPUT"
+#: The cell tag that makes nbval compare a cell's output under ``--nbval-lax``.
+CHECK_TAG = "nbval-check-output"
 KERNEL = {"name": "python3", "display_name": "Python 3", "language": "python"}
 
 
@@ -102,7 +105,7 @@ def execute(nb: Path) -> None:
         count += 1
         # nbval refuses outputs of a cell without an execution count.
         cell.execution_count = count
-        if CHECK_MARK not in cell.source:
+        if CHECK_TAG not in cell.metadata.get("tags", []):
             cell.outputs = []
         cell.outputs = coalesce_streams(cell.outputs)
         for output in cell.outputs:
