@@ -28,7 +28,17 @@ from numpy.typing import NDArray
 
 from .units import SI_FACTOR, si_factor
 
-DATA_DIR = Path(__file__).resolve().parent.parent / "data"
+
+def _data_dir() -> Path:
+    """The thesis data: ``data/`` of a clone (and of an editable install), else the copy that a
+    non-editable install puts inside the package (``mbotlib/_data``, see ``pyproject.toml``)."""
+    package = Path(__file__).resolve().parent
+    if (package.parent / "pyproject.toml").is_file() and (package.parent / "data").is_dir():
+        return package.parent / "data"
+    return package / "_data"
+
+
+DATA_DIR = _data_dir()
 
 _UNIT_IN_HEADER = re.compile(r"^(?P<name>[^\[\]]+?)\s*\[(?P<unit>[^\[\]]+)\]$")
 _PI_MULTIPLE = re.compile(r"^(?P<sign>[+-]?)(?:(?P<k>\d+(?:\.\d*)?)\*?)?pi(?:/(?P<n>\d+))?$")
