@@ -157,3 +157,13 @@ bandwidth_ratio:
   unit: "-"
   source: "Eq. (59), §4.1, p. 29"
   note: "Inner-to-outer loop bandwidth ratio, chosen from 4-10."
+drive_supply_current:
+  value: 4
+  unit: A
+  source: "§5.3, p. 52"
+  note: "The 5 V supply of the drives is 'capable of providing 4A'."
+lspb_test_hw_rad:
+  value: [0.0175, 1]
+  unit: rad
+  source: "§6.4, p. 60"
+  note: "The measured joint-controller test as printed in radians (in degrees: lspb_test_hw)."

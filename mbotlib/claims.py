@@ -15,6 +15,7 @@ The ledger lives in ``data/claims/*.yaml``, one file per notebook, each of the f
         ours: "(p - a3**2 - d5**2)/(2*a3*d5)"
         tolerance: {rel: 0, abs: 0}
         status: reproduced        # reproduced | deviates | not-reproducible
+        evidence: independent     # what kind of evidence the entry is (EVIDENCE)
         note: ""
 
 ``thesis`` is the number (or list, or formula) as printed; formulas are SymPy text in the
@@ -23,19 +24,27 @@ shorthand of §2.5.1 (``c1`` for ``cos(theta1)``, see :mod:`mbotlib.symbolic`);
 code (``make ledger`` runs the notebooks with ``MBOT_RECORD_CLAIMS=1``, and :func:`check`
 then records the value it is given); ``tolerance`` decides ``reproduced`` against
 ``deviates`` with ``|ours - thesis| <= abs + rel * |thesis|`` element by element (for an
-``upper-bound`` claim, "less than X" in the thesis: ``ours <= thesis + abs + rel * |thesis|``).
+``upper-bound`` claim, "less than X" in the thesis: ``ours <= thesis + abs + rel * |thesis|``;
+for a ``lower-bound`` claim, "more than X": ``ours >= thesis - abs - rel * |thesis|``).
 A ``deviates`` entry must carry the investigated cause in ``note``; a
 ``not-reproducible`` entry carries the reason and no ``ours``.
 
 In the notebooks, ``check(id, value)`` fails when the value no longer matches the
 committed ``ours`` (a regression), or when the entry's status does not follow from
 ``thesis``, ``ours`` and ``tolerance``.  ``python -m mbotlib.claims`` prints the counts.
+
+``evidence`` says what kind of evidence an entry is (:data:`EVIDENCE`). Only an
+``independent`` entry that is ``reproduced`` counts as evidence that the thesis holds: the
+other kinds restate an input, confirm a value that was fitted to them, describe this
+project's own code, or hold a simulation against a measurement.  A ``thesis`` value that the
+text does not print but implies is marked in ``quantity`` as ``(thesis implies X: 'quote')``.
 """
 
 from __future__ import annotations
 
 import fcntl
 import os
+import re
 import sys
 from collections import Counter
 from dataclasses import dataclass, field
@@ -52,10 +61,21 @@ CLAIMS_DIR = DATA_DIR / "claims"
 STATUSES = ("reproduced", "deviates", "not-reproducible")
 #: How a status is shown: in ``Claim.summary()`` under each check, and in the tables.
 MARKS = {"reproduced": "✓", "deviates": "≠", "not-reproducible": "∅"}
-KINDS = ("number", "upper-bound", "expression")
+KINDS = ("number", "upper-bound", "lower-bound", "expression")
+#: The kinds of evidence an entry is, and what each means.
+EVIDENCE = {
+    "independent": "computed from the thesis's inputs, not fitted to this number",
+    "reconstruction-input": "the value was used to reconstruct a lost input, so it cannot "
+                            "confirm it",
+    "input": "the value is an input (or a printed result), restated",
+    "companion": "a property of this project's own code (the firmware, the protocol)",
+    "simulation-vs-measurement": "a simulation held against a measured result",
+}
 FIELDS = ("id", "source", "quantity", "unit", "kind", "thesis", "ours", "tolerance",
-          "regression", "status", "note")
-REQUIRED = ("id", "source", "quantity", "unit", "thesis", "tolerance", "status")
+          "regression", "status", "evidence", "note")
+REQUIRED = ("id", "source", "quantity", "unit", "thesis", "tolerance", "status", "evidence")
+#: How a constructed ``thesis`` value is labelled in ``quantity``.
+IMPLIES = re.compile(r"\(thesis implies (?P<value>[^:()]+): '[^']+'\)")
 #: Default bound for "our value no longer matches the committed one".
 DEFAULT_REGRESSION = {"rel": 1e-6, "abs": 1e-12}
 RECORD_ENV = "MBOT_RECORD_CLAIMS"
@@ -76,6 +96,7 @@ class Claim:
     thesis: Any
     tolerance: dict[str, float]
     status: str
+    evidence: str = "independent"
     ours: Any = None
     kind: str = "number"
     note: str = ""
@@ -99,6 +120,8 @@ class Claim:
             out.append(f"status {self.status!r} is not one of {STATUSES}")
         if self.kind not in KINDS:
             out.append(f"kind {self.kind!r} is not one of {KINDS}")
+        if self.evidence not in EVIDENCE:
+            out.append(f"evidence {self.evidence!r} is not one of {tuple(EVIDENCE)}")
         if self.status == "not-reproducible":
             if self.ours is not None:
                 out.append("a not-reproducible claim has no 'ours'")
@@ -110,6 +133,12 @@ class Claim:
                 out.append(f"status is {self.status!r} but thesis={brief(self.thesis)}, "
                            f"ours={brief(self.ours)}, tolerance={self.tolerance} "
                            f"make it {expected!r}")
+        label = IMPLIES.search(self.quantity)
+        if "thesis implies" in self.quantity and label is None:
+            out.append("a constructed thesis value is labelled \"(thesis implies X: 'quote')\"")
+        elif label is not None and not _same(yaml.safe_load(label["value"]), self.thesis):
+            out.append(f"the label 'thesis implies {label['value']}' differs from "
+                       f"thesis={brief(self.thesis)}")
         if self.status in ("deviates", "not-reproducible") and not self.note.strip():
             out.append(f"a {self.status!r} claim needs a note giving the cause")
         return out
@@ -152,7 +181,16 @@ def _close(kind: str, ours: Any, thesis: Any, tolerance: dict[str, float]) -> bo
     bound = tolerance.get("abs", 0.0) + tolerance.get("rel", 0.0) * np.abs(b)
     if kind == "upper-bound":
         return bool(np.all(a <= b + bound * (1 + 1e-12)))
+    if kind == "lower-bound":
+        return bool(np.all(a >= b - bound * (1 + 1e-12)))
     return bool(np.all(np.abs(a - b) <= bound * (1 + 1e-12)))
+
+
+def _same(label: Any, thesis: Any) -> bool:
+    try:
+        return bool(np.array_equal(np.asarray(label, dtype=float), np.asarray(thesis, dtype=float)))
+    except (TypeError, ValueError):
+        return False
 
 
 def _as_plain(value: Any, kind: str) -> Any:
@@ -176,6 +214,9 @@ def _parse(entry: dict[str, Any], chapter: str, file: Path) -> Claim:
     unknown = set(entry) - set(FIELDS)
     if unknown:
         raise DataError(f"{where}: unknown field(s) {sorted(unknown)}")
+    if entry["evidence"] not in EVIDENCE:
+        raise DataError(f"{where}: evidence {entry['evidence']!r} is not one of "
+                        f"{list(EVIDENCE)}")
     if not isinstance(entry["tolerance"], dict) or set(entry["tolerance"]) - {"abs", "rel"}:
         raise DataError(f"{where}: tolerance must be a mapping with 'abs' and/or 'rel'")
     claim = Claim(
@@ -186,6 +227,7 @@ def _parse(entry: dict[str, Any], chapter: str, file: Path) -> Claim:
         thesis=entry["thesis"],
         tolerance={k: float(v) for k, v in entry["tolerance"].items()},
         status=str(entry["status"]),
+        evidence=str(entry["evidence"]),
         ours=entry.get("ours"),
         kind=str(entry.get("kind", "number")),
         note=str(entry.get("note") or ""),
@@ -328,6 +370,45 @@ def counts(ledger: dict[str, Claim] | None = None) -> tuple[Counter[str], dict[s
     return by_status, by_chapter
 
 
+def evidence_counts(ledger: dict[str, Claim] | None = None) -> dict[str, Counter[str]]:
+    """Counts by evidence kind (in the order of :data:`EVIDENCE`), then status."""
+    ledger = load_ledger() if ledger is None else ledger
+    out: dict[str, Counter[str]] = {kind: Counter() for kind in EVIDENCE}
+    for claim in ledger.values():
+        out[claim.evidence][claim.status] += 1
+    return out
+
+
+def holding(ledger: dict[str, Claim] | None = None) -> list[Claim]:
+    """The entries that are evidence that the thesis holds: ``independent`` and ``reproduced``."""
+    ledger = load_ledger() if ledger is None else ledger
+    return [c for c in ledger.values() if c.evidence == "independent" and c.status == "reproduced"]
+
+
+def evidence_summary(ledger: dict[str, Claim] | None = None) -> str:
+    """One sentence: how many entries are reproduced from independent inputs, and the rest."""
+    ledger = load_ledger() if ledger is None else ledger
+    by_kind = evidence_counts(ledger)
+    others = [f"{by_kind[k]['reproduced']} {k}" for k in EVIDENCE
+              if k != "independent" and by_kind[k]["reproduced"]]
+    return (f"{len(holding(ledger))} of {len(ledger)} claims are reproduced from independent "
+            f"inputs; {sum(by_kind[k]['reproduced'] for k in EVIDENCE if k != 'independent')} "
+            f"more agree but are not evidence that the thesis holds ({', '.join(others)}).")
+
+
+def evidence_table(ledger: dict[str, Claim] | None = None) -> str:
+    """The counts by evidence kind and status as a Markdown table, with what each kind means."""
+    ledger = load_ledger() if ledger is None else ledger
+    by_kind = evidence_counts(ledger)
+    lines = ["| evidence | meaning | " + " | ".join(STATUSES) + " | total |",
+             "|---|---|" + "---:|" * (len(STATUSES) + 1)]
+    for kind, meaning in EVIDENCE.items():
+        row = by_kind[kind]
+        lines.append(f"| `{kind}` | {meaning} | " + " | ".join(str(row[s]) for s in STATUSES)
+                     + f" | {sum(row.values())} |")
+    return "\n".join(lines)
+
+
 def chapter_key(chapter: str) -> tuple[int, int, str]:
     """Sort key: the front matter ("0") and chapters 1..7 first, then appendices A..D."""
     return (0, int(chapter), "") if chapter.isdigit() else (1, 0, chapter)
@@ -366,7 +447,8 @@ def counts_table(ledger: dict[str, Claim] | None = None) -> str:
 
 #: The columns :func:`markdown_table` can show: ``claim`` is the id with its source, ``cause``
 #: the note under another heading.
-TABLE_COLUMNS = ("id", "source", "claim", "quantity", "thesis", "ours", "status", "note", "cause")
+TABLE_COLUMNS = ("id", "source", "claim", "quantity", "thesis", "ours", "status", "evidence",
+                 "note", "cause")
 
 
 def markdown_table(claims: list[Claim],
@@ -389,7 +471,8 @@ def markdown_table(claims: list[Claim],
         return {"id": f"`{c.id}`", "source": c.source, "claim": f"`{c.id}` ({c.source})",
                 "quantity": c.quantity,
                 "thesis": value(c, c.thesis), "ours": value(c, c.ours),
-                "status": f"{MARKS.get(c.status, '?')} {c.status}", "note": c.note,
+                "status": f"{MARKS.get(c.status, '?')} {c.status}", "evidence": c.evidence,
+                "note": c.note,
                 "cause": c.note}
 
     lines = ["| " + " | ".join(columns) + " |",
@@ -406,6 +489,11 @@ def main(argv: list[str] | None = None) -> int:
     ledger = load_ledger()
     by_status, by_chapter = counts(ledger)
     print(f"{len(ledger)} claims: " + ", ".join(f"{by_status[s]} {s}" for s in STATUSES))
+    print(evidence_summary(ledger))
+    by_kind = evidence_counts(ledger)
+    print(f"{'evidence':>25} " + " ".join(f"{s:>17}" for s in STATUSES))
+    for kind in EVIDENCE:
+        print(f"{kind:>25} " + " ".join(f"{by_kind[kind][s]:>17}" for s in STATUSES))
     print(f"{'chapter':>8} " + " ".join(f"{s:>17}" for s in STATUSES))
     for chapter in sorted(by_chapter, key=chapter_key):
         row = by_chapter[chapter]

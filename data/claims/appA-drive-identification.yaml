@@ -11,6 +11,7 @@ claims:
   tolerance:
     rel: 0.0001
   status: reproduced
+  evidence: independent
   note: Least-squares slope of V on I over all 11 rows of Table A.1 (with intercept 0.084 V; standard
     error 0.61 ohm). The first row (17.5 ohm) is an outlier the thesis kept. Table 5.1 and Eq. (87) use
     the multimeter 10.9 ohm instead.
@@ -23,6 +24,8 @@ claims:
   tolerance:
     rel: 0.0001
   status: reproduced
+  evidence: independent
+  note: ''
 - id: appA.a3.motor_constant
   source: Appendix A.3, Fig. A.7.2
   quantity: printed "mean motor constant"
@@ -32,6 +35,7 @@ claims:
   tolerance:
     rel: 0.0001
   status: reproduced
+  evidence: independent
   note: Printed as the 'mean motor constant', but it is the least-squares slope of the back-EMF V - R
     I against omega with the multimeter R = 10.9 ohm (with R = 11.517 ohm the slope is 0.0022999; the
     slope of V alone is 0.0024054). The mean of the per-row K_e, 2.2809e-3 V*s, is the value Table 5.1
@@ -45,6 +49,7 @@ claims:
   tolerance:
     rel: 0.0001
   status: reproduced
+  evidence: independent
   note: k_m I against omega over Table A.3 with k_m = mean K_e (2.2809e-3 V*s), not the printed 0.0023056
     (which would give 2.1121e-8).
 - id: appA.a4.motor_dry
@@ -56,6 +61,7 @@ claims:
   tolerance:
     rel: 0.0001
   status: reproduced
+  evidence: independent
   note: Intercept of the same fit; with the printed 0.0023056 V*s it would be 2.5209e-5.
 - id: appA.a5.motor_shaft_speed
   source: Table A.4
@@ -78,6 +84,7 @@ claims:
   tolerance:
     rel: 0.0001
   status: reproduced
+  evidence: independent
   note: 'The column is computed, not measured: (V - R I)/k_m with R = 10.9 ohm (multimeter) and k_m =
     mean K_e. Our unrounded k_m moves the last digit by up to 0.02 rad/s; with k_m rounded to 2.2809e-3
     every printed value is reproduced to the digit.'
@@ -90,6 +97,7 @@ claims:
   tolerance:
     rel: 0.0001
   status: reproduced
+  evidence: independent
   note: 'Slope of k_m I against the motor-shaft speed of Table A.4 (recomputed from V and I). Only 6 points:
     standard error 4.3e-9 (15 %).'
 - id: appA.a5.drive_dry
@@ -101,6 +109,7 @@ claims:
   tolerance:
     rel: 0.0001
   status: reproduced
+  evidence: independent
   note: 'Ours 6.5153e-5 differs in the 5th digit: the thesis rounded k_m to 2.2809e-3 before multiplying
     (that gives 6.5152e-5 exactly).'
 - id: appA.a6.motor_stiction
@@ -112,6 +121,7 @@ claims:
   tolerance:
     rel: 0.0001
   status: reproduced
+  evidence: independent
   note: 'Not k_m I (= 1.6081e-4) as the text says, but the break-away torque above the motor''s dry friction:
     k_m * 70.5 mA - tau_M,dry. Ours 1.35867e-4; with k_m rounded to 2.2809e-3 it is 1.3586e-4 to the digit.'
 - id: appA.a7.drive_stiction
@@ -123,6 +133,7 @@ claims:
   tolerance:
     rel: 0.0001
   status: reproduced
+  evidence: independent
   note: 'k_m * 95.0 mA - tau_M,dry: the thesis subtracts the motor''s dry friction for the drive too (subtracting
     the drive''s 6.5152e-5 would give 1.515e-4).'
 - id: appA.t51.k_m
@@ -134,6 +145,7 @@ claims:
   tolerance:
     abs: 1.0e-05
   status: reproduced
+  evidence: independent
   note: The mean of the per-row K_e of Table A.3 (R = 10.9 ohm), 2.28093e-3, rounded; not the 0.0023056
     printed in A.3.
 - id: appA.t51.J_m
@@ -145,6 +157,7 @@ claims:
   tolerance:
     rel: 0
   status: not-reproducible
+  evidence: input
   note: Marked in Table 5.1 as an estimate from similar motor datasheets; no measurement in Appendix A.
     It enters our parameter set as printed.
 - id: appA.t51.B_D
@@ -156,6 +169,7 @@ claims:
   tolerance:
     abs: 1.0e-11
   status: reproduced
+  evidence: independent
   note: 'B_T - B_M (A.5 minus A.4), standard error 4.8e-9: the drive''s own viscous friction is not resolved
     by these data (62 % relative error).'
 - id: appA.t51.tau_D_dry
@@ -167,6 +181,7 @@ claims:
   tolerance:
     abs: 1.0e-07
   status: reproduced
+  evidence: independent
   note: tau_T,dry - tau_M,dry (A.5 minus A.4).
 - id: appA.t51.B_M
   source: Table 5.1
@@ -177,6 +192,8 @@ claims:
   tolerance:
     abs: 1.0e-10
   status: reproduced
+  evidence: independent
+  note: ''
 - id: appA.t51.tau_M_dry
   source: Table 5.1
   quantity: motor dry friction tau_MDry
@@ -186,6 +203,8 @@ claims:
   tolerance:
     abs: 1.0e-07
   status: reproduced
+  evidence: independent
+  note: ''
 - id: appA.t51.K_r
   source: Table 5.1
   quantity: gear ratio K_r (ours - ratio implied by Table A.4)
@@ -195,6 +214,7 @@ claims:
   tolerance:
     abs: 0.01
   status: deviates
+  evidence: independent
   note: 'Table 5.1''s 214.28 is the nominal ratio (1500/7 = 214.2857), not a measurement. The ratio of
     Table A.4''s two speed columns is 198.2 +- 1.0 (rows 195-201), 7.5 % lower: either the motor-shaft
     speed estimated as (V - R I)/k_m is 8 % low under the gear train''s load (R and k_m come from the
@@ -209,6 +229,7 @@ claims:
   tolerance:
     abs: 0.001
   status: reproduced
+  evidence: independent
   note: Mean of Table A.2 (standard error 0.21 uH).
 - id: appA.t51.R_a
   source: Table 5.1
@@ -219,6 +240,7 @@ claims:
   tolerance:
     abs: 0.1
   status: reproduced
+  evidence: input
   note: Table 5.1 takes the multimeter reading of A.1 (method 1), not the 11.517 ohm slope of Table A.1
     (which would print 1.15E+01). Our parameter set takes it too, as Eq. (87) requires.
 - id: appA.t51.tau_M_stic
@@ -230,6 +252,7 @@ claims:
   tolerance:
     abs: 1.0e-06
   status: reproduced
+  evidence: independent
   note: From A.6 (k_m * 70.5 mA - tau_M,dry).
 - id: appA.t51.tau_D_stic
   source: Table 5.1
@@ -240,6 +263,7 @@ claims:
   tolerance:
     abs: 1.0e-06
   status: reproduced
+  evidence: independent
   note: From A.7 (k_m * 95.0 mA - tau_M,dry).
 - id: appA.t51.tau_T_dry
   source: Table 5.1
@@ -250,6 +274,7 @@ claims:
   tolerance:
     abs: 1.0e-07
   status: reproduced
+  evidence: independent
   note: Intercept of the A.5 fit (the whole drive at the motor shaft).
 - id: appA.t51.B_T
   source: Table 5.1
@@ -260,6 +285,7 @@ claims:
   tolerance:
     abs: 1.0e-10
   status: reproduced
+  evidence: independent
   note: Slope of the A.5 fit (the whole drive at the motor shaft).
 - id: appA.t51.omega_max
   source: Table 5.1
@@ -270,6 +296,7 @@ claims:
   tolerance:
     abs: 0.01
   status: deviates
+  evidence: independent
   note: No measurement in the thesis gives 7.60 rad/s. Ours is the identified model at the 5 V drive supply
     with the total Coulomb friction (9.05 rad/s; 9.65 without friction). Table A.4 reaches 7.12 rad/s
     at 3.7 V. 7.60 rad/s needs 4.25 V at the motor on the model (3.98 V on Table A.4's own line), consistent
@@ -284,4 +311,5 @@ claims:
   tolerance:
     rel: 0
   status: not-reproducible
+  evidence: input
   note: A sensor specification (§4.1), not an Appendix A measurement; nothing to compute it from.

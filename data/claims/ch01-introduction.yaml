@@ -10,6 +10,7 @@ claims:
   ours: null
   tolerance: {}
   status: not-reproducible
+  evidence: input
   note: A clinical or anatomical figure cited from observation and the literature [1-3]; it is an input
     to the design, not something a computation can reproduce.
 - id: ch1.clinical.burr_clearance
@@ -20,6 +21,7 @@ claims:
   ours: null
   tolerance: {}
   status: not-reproducible
+  evidence: input
   note: A clinical or anatomical figure cited from observation and the literature [1-3]; it is an input
     to the design, not something a computation can reproduce.
 - id: ch1.clinical.facial_recess
@@ -30,6 +32,7 @@ claims:
   ours: null
   tolerance: {}
   status: not-reproducible
+  evidence: input
   note: A clinical or anatomical figure cited from observation and the literature [1-3]; it is an input
     to the design, not something a computation can reproduce.
 - id: ch1.clinical.cochleostomy_diameter
@@ -42,6 +45,7 @@ claims:
   ours: null
   tolerance: {}
   status: not-reproducible
+  evidence: input
   note: A clinical or anatomical figure cited from observation and the literature [1-3]; it is an input
     to the design, not something a computation can reproduce.
 - id: ch1.clinical.placement_tolerance
@@ -52,6 +56,7 @@ claims:
   ours: null
   tolerance: {}
   status: not-reproducible
+  evidence: input
   note: A clinical or anatomical figure cited from observation and the literature [1-3]; it is an input
     to the design, not something a computation can reproduce. The registration notebook (Chapter 3) compares
     the companion's simulated targeting error with it.
@@ -63,6 +68,7 @@ claims:
   ours: null
   tolerance: {}
   status: not-reproducible
+  evidence: input
   note: A photograph taken by the author at the Lady Ridgeway Hospital; not published as data, and not
     computational.
 - id: ch1.fig1_2
@@ -73,6 +79,7 @@ claims:
   ours: null
   tolerance: {}
   status: not-reproducible
+  evidence: input
   note: A photograph taken by the author at the Lady Ridgeway Hospital; not published as data, and not
     computational.
 - id: ch1.fig1_3
@@ -83,4 +90,5 @@ claims:
   ours: null
   tolerance: {}
   status: not-reproducible
+  evidence: input
   note: An image from Cochlear Ltd.; not published as data, and not computational.

@@ -12,6 +12,7 @@ claims:
   tolerance:
     rel: 0.01
   status: reproduced
+  evidence: reconstruction-input
   note: 'Depends on the reconstructed d5 = 60 mm (data/reconstructed.yaml); the tolerance of 1 % covers
     the spread of the d5 estimates (59-60 mm). Not independent evidence: d5 was reconstructed from this
     value (it gives d5 = 59.7 mm).'
@@ -24,6 +25,7 @@ claims:
   tolerance:
     rel: 0.02
   status: deviates
+  evidence: independent
   note: 'No pose gives 0.88 mN·m with Table 2.2: link 5 (11.72 g, centre 17.1 mm from the joint-5 axis)
     alone reaches 1.97 mN·m and links 5 and 6 together 1.69 mN·m; sweeps of q5 give 0 (others at zero),
     0.73 (ready pose) and 1.69 mN·m (q2 = 90 deg). The value does not depend on the reconstructed d5 (axis
@@ -40,6 +42,7 @@ claims:
   tolerance:
     rel: 0.01
   status: deviates
+  evidence: independent
   note: Ours is 6.8 % above the printed value with d5 = 60 mm (it would match at d5 of about 55.6 mm);
     the variation grows with d5. The printed pair (variation, factor) is, however, inconsistent with Tables
     2.2-2.3 as a whole (see ch2.inertia.m11_factor), so the gap is not taken as evidence about d5.
@@ -52,6 +55,7 @@ claims:
   tolerance:
     rel: 0.01
   status: deviates
+  evidence: independent
   note: '''Variation factor'' read as max/min, as in the Robotics Toolbox book [16] the thesis follows.
     Our M11 falls to 4.6e4 g·mm² when the arm folds towards the joint-1 axis, giving a factor of about
     8. The printed factor 1.986 with the printed variation 3.12e5 implies M11 between 3.16e5 and 6.28e5
@@ -69,6 +73,7 @@ claims:
   tolerance:
     rel: 0.002
   status: reproduced
+  evidence: input
   note: 'A consistency check on the thesis''s own numbers, not a computation from its inputs: with ''variation''
     = max - min and ''factor'' = max/min, the §2.8.4 pair gives min(M11) = 3.12e5/(1.986 - 1) = 3.1643e5
     g·mm², within 0.1 % of the conclusion''s 3.1676e5 (exact for an unrounded variation of 3.1233e5).
@@ -82,6 +87,7 @@ claims:
   tolerance:
     rel: 0.02
   status: deviates
+  evidence: reconstruction-input
   note: 'Units slip: the mean of M22 over the first-octant workspace is 2.44e-4 kg·m² = 2.44e5 g·mm² (with
     d5 = 60 mm), and M22 never exceeds 3.6e-4 kg·m² anywhere in that workspace. The printed 2.3918e-3
     kg·m² is 2.3918e5 g·mm² converted with 1e-8 instead of 1e-9. The slip propagates into J_t and Eq.
@@ -95,6 +101,7 @@ claims:
   ours: theta0
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.traj.eq41
   source: Eq. (41)
@@ -105,6 +112,7 @@ claims:
   ours: thetad0
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.traj.eq42
   source: Eq. (42)
@@ -115,6 +123,7 @@ claims:
   ours: (-2*tf*thetad0 - tf*thetadf - 3*theta0 + 3*thetaf)/tf**2
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.traj.eq43
   source: Eq. (43)
@@ -125,7 +134,43 @@ claims:
   ours: (tf*thetad0 + tf*thetadf + 2*theta0 - 2*thetaf)/tf**3
   tolerance: {}
   status: deviates
+  evidence: independent
   note: 'Sign typo: solving the four boundary conditions gives a3 = -2 (thetaf - theta0)/tf^3 + (thetadf
     + thetad0)/tf^2 (Craig, Eq. 7.11). The printed -(thetadf - thetad0)/tf^2 agrees only when thetadf
     = -thetad0, e.g. rest-to-rest motion; with the printed a3 the end velocity comes out as -5 thetadf
     instead of thetadf.'
+- id: ch2.inertia.tensors_physical
+  source: Tables 2.2-2.3; Eq. (35)
+  quantity: 'each link''s inertia tensor about its centre of mass is positive definite and its principal
+    moments satisfy the triangle inequality, links 1-6 (thesis implies [1, 1, 1, 1, 1, 1]: ''found using
+    the manipulators CAD model'')'
+  unit: '-'
+  kind: number
+  thesis:
+  - 1
+  - 1
+  - 1
+  - 1
+  - 1
+  - 1
+  ours: null
+  tolerance:
+    abs: 0
+  status: not-reproducible
+  evidence: independent
+  note: Eq. (35) sign convention for the products; the opposite reading (the table as the tensor) is physical
+    too (printed in the cell).
+- id: ch2.gravity.largest_joint
+  source: §2.8.3, p. 21
+  quantity: the joint with the largest gravity torque over 60,000 random poses with joints in +-2pi/3
+    ('The second link has the highest gravity torque')
+  unit: '-'
+  kind: number
+  thesis: 2
+  ours: null
+  tolerance:
+    abs: 0
+  status: not-reproducible
+  evidence: independent
+  note: Depends on the reconstructed d5 = 60 mm (which was fitted to the size of the joint-2 torque, not
+    to which joint is largest).

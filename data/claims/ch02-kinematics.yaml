@@ -14,6 +14,7 @@ claims:
     + sin(theta2)*cos(theta1)*cos(theta3))*cos(theta4) + sin(theta4)*cos(theta1)*cos(theta2))*sin(theta6)
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.fk.R21
   source: Eq. (4)
@@ -27,6 +28,7 @@ claims:
     + sin(theta3)*cos(theta1))*cos(theta4) + sin(theta1)*sin(theta4)*cos(theta2))*sin(theta6)
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.fk.R31
   source: Eq. (4)
@@ -38,6 +40,7 @@ claims:
     + (-sin(theta2)*sin(theta4) + cos(theta2)*cos(theta3)*cos(theta4))*sin(theta6))
   tolerance: {}
   status: deviates
+  evidence: independent
   note: 'Sign typo in the printed R31: the c6 term must be subtracted, R31 = s6 (s2 s4 - c2 c3 c4) - c6
     (c5 (c4 s2 + c2 c3 s4) + c2 s3 s5). Evidence: with the printed sign the third row of 0R6 is not a
     unit vector (R31^2 + R32^2 + R33^2 != 1 in general), while the derived R31 completes an orthonormal
@@ -54,6 +57,7 @@ claims:
     + sin(theta2)*cos(theta1)*cos(theta3))*cos(theta4) + sin(theta4)*cos(theta1)*cos(theta2))*cos(theta6))
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.fk.R22
   source: Eq. (4)
@@ -67,6 +71,7 @@ claims:
     + sin(theta3)*cos(theta1))*cos(theta4) + sin(theta1)*sin(theta4)*cos(theta2))*cos(theta6))
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.fk.R32
   source: Eq. (4)
@@ -78,6 +83,7 @@ claims:
     - (-sin(theta2)*sin(theta4) + cos(theta2)*cos(theta3)*cos(theta4))*cos(theta6)
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.fk.R13
   source: Eq. (4)
@@ -89,6 +95,7 @@ claims:
     + (sin(theta1)*cos(theta3) + sin(theta2)*sin(theta3)*cos(theta1))*cos(theta5))
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.fk.R23
   source: Eq. (4)
@@ -100,6 +107,7 @@ claims:
     + (-sin(theta1)*sin(theta2)*sin(theta3) + cos(theta1)*cos(theta3))*cos(theta5)
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.fk.R33
   source: Eq. (4)
@@ -110,6 +118,7 @@ claims:
   ours: (sin(theta2)*cos(theta4) + sin(theta4)*cos(theta2)*cos(theta3))*sin(theta5) - sin(theta3)*cos(theta2)*cos(theta5)
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.fk.Px
   source: Eq. (4)
@@ -121,6 +130,7 @@ claims:
     + sin(theta2)*cos(theta1)*cos(theta3))*cos(theta4) + sin(theta4)*cos(theta1)*cos(theta2))
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.fk.Py
   source: Eq. (4)
@@ -132,6 +142,7 @@ claims:
     + sin(theta3)*cos(theta1))*cos(theta4) + sin(theta1)*sin(theta4)*cos(theta2))
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.fk.Pz
   source: Eq. (4)
@@ -142,6 +153,7 @@ claims:
   ours: a3*cos(theta2)*cos(theta3) - d5*(sin(theta2)*sin(theta4) - cos(theta2)*cos(theta3)*cos(theta4))
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.ik.eq6
   source: Eq. (6)
@@ -153,6 +165,7 @@ claims:
     [-a3*sin(theta4)*sin(theta6)*cos(theta5) + a3*cos(theta4)*cos(theta6) + d5*cos(theta6)], [-a3*sin(theta4)*sin(theta5)]])
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.ik.eq9
   source: Eq. (9)
@@ -163,6 +176,7 @@ claims:
   ours: a3**2 + 2*a3*d5*cos(theta4) + d5**2
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.ik.eq10
   source: Eq. (10)
@@ -173,10 +187,11 @@ claims:
   ours: (-a3**2 - d5**2 + p)/(2*a3*d5)
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.ik.eq11
   source: Eq. (11)
-  quantity: max |theta4 from +-acos(c4) - theta4| over the test poses
+  quantity: 'max |theta4 from +-acos(c4) - theta4| over the test poses (thesis implies 0: ''Eq. (11)'')'
   unit: rad
   thesis: 0.0
   ours: 1.13198339591e-12
@@ -186,10 +201,12 @@ claims:
     abs: 1.0e-10
     rel: 1.0e-06
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.ik.eq12
   source: Eq. (12)
-  quantity: max |theta4 from the half-angle form - theta4| over the test poses
+  quantity: 'max |theta4 from the half-angle form - theta4| over the test poses (thesis implies 0: ''Eq.
+    (12)'')'
   unit: rad
   thesis: 0.0
   ours: 1.11644027356e-12
@@ -199,6 +216,7 @@ claims:
     abs: 1.0e-10
     rel: 1.0e-06
   status: reproduced
+  evidence: independent
   note: 'Notational slip: printed as a one-argument atan2, 2 atan2(+-sqrt(1 - c4^2)/(1 + c4)); read as
     the half-angle formula 2 atan(+-sqrt(1 - c4^2)/(1 + c4)) (or 2 atan2(+-sqrt(1 - c4^2), 1 + c4)) it
     is exact, except at c4 = -1 where 1 + c4 = 0.'
@@ -211,10 +229,12 @@ claims:
   ours: -Pz/(a3*sin(theta4))
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.ik.eq15
   source: Eq. (15)
-  quantity: max |theta5 from asin / pi - asin - theta5| over the test poses
+  quantity: 'max |theta5 from asin / pi - asin - theta5| over the test poses (thesis implies 0: ''Eq.
+    (15)'')'
   unit: rad
   thesis: 0.0
   ours: 1.06528119659e-11
@@ -224,6 +244,7 @@ claims:
     abs: 1.0e-10
     rel: 1.0e-06
   status: reproduced
+  evidence: independent
   note: The root pi - asin must be wrapped to (-pi, pi].
 - id: ch2.ik.eq18_expansion
   source: Eq. (18)
@@ -234,6 +255,7 @@ claims:
   ours: k1*sin(theta6)**2 + k1*cos(theta6)**2
   tolerance: {}
   status: deviates
+  evidence: independent
   note: 'Typo: the third term is printed s6^2 k1; expanding Px s6 + Py c6 with Eq. (16)-(17) gives c6^2
     k1, which is what makes the printed result Eq. (18), Px s6 + Py c6 = k1, true.'
 - id: ch2.ik.eq18
@@ -245,11 +267,12 @@ claims:
   ours: k1
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: Eq. (16) redefines k2 = a3 s4 c5, while Eq. (8) had k2 = a3 s4; the same symbol carries two meanings.
 - id: ch2.ik.eq21_phi
   source: Eq. (19), (21)
-  quantity: max |atan2(Px, Py) - atan(Py/Px)| (mod pi) over the test poses, the identity printed in Eq.
-    (21)
+  quantity: 'max |atan2(Px, Py) - atan(Py/Px)| (mod pi) over the test poses, the identity printed in Eq.
+    (21) (thesis implies 0: ''tan^-1(Py/Px) = Atan2(Px, Py)'')'
   unit: rad
   thesis: 0.0
   ours: 1.57068747774
@@ -259,12 +282,14 @@ claims:
     abs: 1.0e-10
     rel: 1.0e-06
   status: deviates
+  evidence: independent
   note: 'Notational slip: with atan2(y, x) as defined on p. 17, tan^-1(Py/Px) is atan2(Py, Px), not atan2(Px,
     Py). The final formula of Eq. (21) nevertheless uses atan2(Px, Py) correctly (it follows from writing
     Px = rho sin(beta), Py = rho cos(beta)), see ch2.ik.eq21.'
 - id: ch2.ik.eq21
   source: Eq. (21)
-  quantity: max |theta6 = atan2(Px, Py) - atan2(k2, k1) - theta6| (wrapped) over the test poses
+  quantity: 'max |theta6 = atan2(Px, Py) - atan2(k2, k1) - theta6| (wrapped) over the test poses (thesis
+    implies 0: ''Eq. (21)'')'
   unit: rad
   thesis: 0.0
   ours: 1.7763568394e-15
@@ -274,6 +299,7 @@ claims:
     abs: 1.0e-10
     rel: 1.0e-06
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.ik.eq23
   source: Eq. (23)
@@ -288,12 +314,13 @@ claims:
     -sin(theta1)*cos(theta2), sin(theta2)]])
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: 'The printed matrix is the transpose of 0R3, i.e. 3_0R in Craig''s notation, as labelled. Eq.
     (22) equates it with 3_6R, which is garbled notation: numerically 3_0R = 3_6R (0_6R)^T, with 3_6R
     a function of theta4..theta6 from Eq. (6)-(21).'
 - id: ch2.ik.eq24
   source: Eq. (24)
-  quantity: max |theta2 from Eq. (24) - theta2| over the test poses
+  quantity: 'max |theta2 from Eq. (24) - theta2| over the test poses (thesis implies 0: ''Eq. (24)'')'
   unit: rad
   thesis: 0.0
   ours: 4.4408920985e-16
@@ -303,10 +330,11 @@ claims:
     abs: 1.0e-10
     rel: 1.0e-06
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.ik.eq25
   source: Eq. (25)
-  quantity: max |theta3 from Eq. (25) - theta3| over the test poses
+  quantity: 'max |theta3 from Eq. (25) - theta3| over the test poses (thesis implies 0: ''Eq. (25)'')'
   unit: rad
   thesis: 0.0
   ours: 1.82964754458e-13
@@ -316,10 +344,11 @@ claims:
     abs: 1.0e-10
     rel: 1.0e-06
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.ik.eq26
   source: Eq. (26)
-  quantity: max |theta1 from Eq. (26) - theta1| over the test poses
+  quantity: 'max |theta1 from Eq. (26) - theta1| over the test poses (thesis implies 0: ''Eq. (26)'')'
   unit: rad
   thesis: 0.0
   ours: 1.82964754458e-13
@@ -329,6 +358,7 @@ claims:
     abs: 1.0e-10
     rel: 1.0e-06
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.ik.solutions
   source: §2.6.1
@@ -339,11 +369,12 @@ claims:
   tolerance:
     abs: 0
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.sing.eq28
   source: Eq. (28)
-  quantity: max |entry| of the linear-velocity block of joints 1-3 with the reference point at the base
-    origin
+  quantity: 'max |entry| of the linear-velocity block of joints 1-3 with the reference point at the base
+    origin, Eq. (28) (thesis implies 0: ''J12 = [0 0 0]'')'
   unit: m/s
   thesis: 0.0
   ours: 0.0
@@ -353,13 +384,15 @@ claims:
     abs: 1.0e-10
     rel: 1.0e-06
   status: reproduced
+  evidence: independent
   note: The zero block is the linear velocity of joints 1-3 at the intersection of their axes; with rows
     [omega; v] it is the lower-left block, with rows [v; omega] the upper-left one. The printed layout
     (J12 upper right) matches neither literally; the determinant factorisation Eq. (30) holds either way
     up to sign.
 - id: ch2.sing.eq30
   source: Eq. (30)
-  quantity: max | |det J| - |det(J11) det(J22)| | over random poses
+  quantity: 'max | |det J| - |det(J11) det(J22)| | over random poses, Eq. (30) (thesis implies 0: ''det(J)
+    = det(J11) det(J22)'')'
   unit: m^3
   thesis: 0.0
   ours: 2.98155597434e-19
@@ -369,11 +402,12 @@ claims:
     abs: 1.0e-10
     rel: 1.0e-06
   status: reproduced
+  evidence: independent
   note: det J = -a3^2 d5 cos(theta2) sin(theta4)^2 cos(theta5), with det(J11) = cos(theta2) (joints 1-3)
     and det(J22) = -a3^2 d5 sin(theta4)^2 cos(theta5) (joints 4-6).
 - id: ch2.sing.eq31
   source: Eq. (31)
-  quantity: max |det J| at q2 = pi/2, q3 = pi/2 (other joints random)
+  quantity: 'max |det J| at q2 = pi/2, q3 = pi/2 (other joints random) (thesis implies 0: ''Eq. (31)'')'
   unit: m^3
   thesis: 0.0
   ours: 0.0
@@ -383,11 +417,12 @@ claims:
     abs: 1.0e-10
     rel: 1.0e-06
   status: reproduced
+  evidence: independent
   note: 'Singular for q2 = +-pi/2 whatever q3: q3 = pi/2 is not needed (axes 1 and 3 align when cos(theta2)
     = 0).'
 - id: ch2.sing.eq32
   source: Eq. (32)
-  quantity: max |det J| at q4 = pi (other joints random)
+  quantity: 'max |det J| at q4 = pi (other joints random) (thesis implies 0: ''Eq. (32)'')'
   unit: m^3
   thesis: 0.0
   ours: 5.50250695195e-22
@@ -397,11 +432,12 @@ claims:
     abs: 1.0e-10
     rel: 1.0e-06
   status: reproduced
+  evidence: independent
   note: Folded-arm boundary singularity. The thesis omits its twin q4 = 0, the stretched arm (|p| = a3
     + d5), which is the singularity §6.1.2 invokes at q = 0.
 - id: ch2.sing.eq33
   source: Eq. (33)
-  quantity: max |det J| at q2 = pi/2, q6 = pi (other joints random)
+  quantity: 'max |det J| at q2 = pi/2, q6 = pi (other joints random) (thesis implies 0: ''Eq. (33)'')'
   unit: m^3
   thesis: 0.0
   ours: 0.0
@@ -411,10 +447,11 @@ claims:
     abs: 1.0e-10
     rel: 1.0e-06
   status: reproduced
+  evidence: independent
   note: 'The same shoulder singularity as Eq. (31): q6 is immaterial.'
 - id: ch2.sing.eq34
   source: Eq. (34)
-  quantity: max |det J| at q5 = pi/2, q6 = pi (other joints random)
+  quantity: 'max |det J| at q5 = pi/2, q6 = pi (other joints random) (thesis implies 0: ''Eq. (34)'')'
   unit: m^3
   thesis: 0.0
   ours: 5.01045529723e-20
@@ -424,19 +461,114 @@ claims:
     abs: 1.0e-10
     rel: 1.0e-06
   status: reproduced
+  evidence: independent
   note: Wrist singularity cos(theta5) = 0 (axes 4 and 6 align); q6 is immaterial.
 - id: ch2.workspace.envelope
   source: §2.1; §6.1.2
-  quantity: a 40 x 40 x 30 mm box lies inside the first-octant reachable workspace (1 = yes)
+  quantity: 'a 40 x 40 x 30 mm box lies inside the first-octant reachable workspace (thesis implies 1:
+    ''constrained to a maximum envelope of 40[mm] x 40[mm] x 30[mm]'')'
   unit: '-'
   thesis: 1
   ours: 0.0
   tolerance:
     abs: 0
   status: deviates
+  evidence: independent
   note: 'No axis-aligned 40 x 40 x 30 mm box fits inside the wrist workspace of the first-octant joint
     bounds of §6.1.2 (largest lattice cube about 20 mm at 2.5 mm resolution, with the reconstructed d5
     = 60 mm); with the full joint range it fits easily. The thesis states the envelope as the design requirement
     (§2.1) and calls the first-octant restriction a convenience that is ''not optimal'' (§6.1.2, §7.1):
     the restriction, not the kinematic design, is what fails the requirement. The conclusion depends on
     d5 (reconstructed).'
+- id: ch2.dh.alpha
+  source: Table 2.1
+  quantity: link twists alpha_{i-1} of the model, joints 1-6
+  unit: rad
+  kind: number
+  thesis:
+  - 0
+  - -1.5707963267949
+  - 1.5707963267949
+  - -1.5707963267949
+  - 1.5707963267949
+  - -1.5707963267949
+  ours: null
+  tolerance:
+    abs: 1.0e-12
+  status: not-reproducible
+  evidence: input
+  note: 'The printed twists (0, -pi/2, pi/2, -pi/2, pi/2, -pi/2), restated by the model: an input, checked
+    so that the model cannot drift from the table.'
+- id: ch2.dh.theta_offset
+  source: Table 2.1; §2.4
+  quantity: joint-angle offsets of the model, joints 1-6 ('offsets of +-pi/2 are applied to link 2 and
+    link 4')
+  unit: rad
+  kind: number
+  thesis:
+  - 0
+  - -1.5707963267949
+  - 0
+  - 1.5707963267949
+  - 0
+  - 0
+  ours: null
+  tolerance:
+    abs: 1.0e-12
+  status: not-reproducible
+  evidence: input
+  note: The printed offsets theta_2 - pi/2 and theta_4 + pi/2, restated by the model.
+- id: ch2.dh.a_prev
+  source: Table 2.1; §2.4, p. 13
+  quantity: 'link lengths a_0..a_5 solved from the printed position of Eq. (4) at 40 random poses, with
+    all twelve length cells unknown (thesis implies [0, 0, 0, 50, 0, 0]: ''the link length and joint displacement
+    offsets at zero'')'
+  unit: mm
+  kind: number
+  thesis:
+  - 0
+  - 0
+  - 0
+  - 50
+  - 0
+  - 0
+  ours: null
+  tolerance:
+    abs: 1.0e-09
+  status: not-reproducible
+  evidence: independent
+  note: a_3 = 50 mm is printed and sets the scale of Eq. (4) in the solve; the five lost cells come out
+    zero from Eq. (4) alone, as §2.4 says.
+- id: ch2.dh.d_zeros
+  source: Table 2.1; §2.4, p. 13
+  quantity: 'joint offsets d_1, d_2, d_3, d_4, d_6 from the same solve (thesis implies [0, 0, 0, 0, 0]:
+    ''the link length and joint displacement offsets at zero'')'
+  unit: mm
+  kind: number
+  thesis:
+  - 0
+  - 0
+  - 0
+  - 0
+  - 0
+  ours: null
+  tolerance:
+    abs: 1.0e-09
+  status: not-reproducible
+  evidence: independent
+  note: Lost from the extracted table; Eq. (4) determines them as zero.
+- id: ch2.dh.d5
+  source: Table 2.1; §2.4
+  quantity: the elbow-to-wrist offset d_5, lost from the extracted Table 2.1
+  unit: mm
+  kind: number
+  thesis: null
+  ours: null
+  tolerance: {}
+  status: not-reproducible
+  evidence: reconstruction-input
+  note: 'Printed nowhere (Eq. (4) and (6) carry it as a symbol). data/reconstructed.yaml takes 60 mm from
+    three published results, recomputed in this cell: the joint-2 gravity maximum of §2.8.3 (59.7 mm;
+    ch2.gravity.tau2_max), the mean link-2 inertia of §4.1.3 read in g·mm² (58.6 mm; ch2.inertia.m22_mean)
+    and the reach of Table 6.1 (at least 51.2 mm). A value reconstructed from other results cannot be
+    checked against the thesis, and those results cannot confirm it.'

@@ -11,19 +11,21 @@ claims:
   ours: -PCm_x*R_11 - PCm_y*R_12 - PCm_z*R_13 + PCt_x
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: 'Printed as P = [PC_t - R PC_m]^T. The centroids are named CP_x in Eq. (44), and the transpose
     is spurious: with points as columns (Eq. (44)) PC_t - R PC_m is already the column Eq. (50) needs;
     the ^T belongs to MATLAB''s row-vector convention, where the line would read PC_t - PC_m*R''.'
 - id: ch3.eq47.reflection
   source: Eq. (47)
   quantity: 'det R of R = V U^T as printed, least over the two valid SVDs of H for the Fig. 6.2 points
-    (thesis implies 1: R is a rotation in Eq. (50))'
+    (thesis implies 1: ''Rotation matrix is calculated as R = VU^T'')'
   unit: '-'
   thesis: 1.0
   ours: -1.0
   tolerance:
     abs: 1.0e-09
   status: deviates
+  evidence: independent
   note: Eq. (47) omits the reflection guard. For coplanar fiducials (any three points, as in §6.2; the
     four Table 6.1 landmarks, all at z = 19 mm) H has a zero singular value, both signs of its singular
     vectors give a valid SVD, and for one of them V U^T is a reflection (det -1); which one a LAPACK build
@@ -42,5 +44,6 @@ claims:
   regression:
     abs: 1.0e-09
   status: reproduced
+  evidence: independent
   note: With the reflection guard; Horn's quaternion solution [19] (the thesis's AOQ_validation) agrees
     to 1e-14 deg.

@@ -11,6 +11,7 @@ claims:
   tolerance:
     abs: 1.0e-05
   status: reproduced
+  evidence: independent
   note: 0.05 deg in rad.
 - id: ch4.req.min_step_time
   source: §4.1, p. 28
@@ -21,6 +22,7 @@ claims:
   tolerance:
     abs: 1
   status: reproduced
+  evidence: independent
   note: 8.727e-4 rad at 8 rad/s.
 - id: ch4.req.rise_inner
   source: Eq. (53)
@@ -31,6 +33,7 @@ claims:
   tolerance:
     abs: 0.1
   status: reproduced
+  evidence: independent
   note: 6 samples of 800 us.
 - id: ch4.req.settling_inner
   source: Eq. (54)
@@ -41,6 +44,7 @@ claims:
   tolerance:
     abs: 0.1
   status: reproduced
+  evidence: independent
   note: 'Eq. (54) says ''the rise time is defined as 2% of the settling time'' but divides by 0.2: it
     means 20 %. Elsewhere ''t_r(2%)'' labels the rise time.'
 - id: ch4.req.omega_n_inner
@@ -52,6 +56,7 @@ claims:
   tolerance:
     abs: 1
   status: reproduced
+  evidence: independent
   note: Eq. (55) labels this inner-loop natural frequency omega_n(outer).
 - id: ch4.req.zeta_inner
   source: Eq. (57)
@@ -62,6 +67,7 @@ claims:
   tolerance:
     abs: 0.001
   status: deviates
+  evidence: independent
   note: zeta(0.2) = -ln 0.2 / sqrt(pi^2 + ln^2 0.2) = 0.45595, which rounds to 0.456; 0.457 is the damping
     for M_p = 19.9 %. A rounding slip in the last digit; §4.2.1.1 repeats it as '.46'.
 - id: ch4.req.sigma_inner
@@ -73,6 +79,7 @@ claims:
   tolerance:
     abs: 1
   status: deviates
+  evidence: independent
   note: Eq. (58) as printed, ln(1%)/t_s, is negative (-191.9); the thesis prints +192, Eq. (63) prints
     its counterpart as -47.9 and §4.2.1.2 as +47.97. The magnitude 191.9 1/s is right as a decay rate
     (poles left of -sigma). The formula also uses a 1 % band while settling is judged at 2 % (that would
@@ -86,6 +93,7 @@ claims:
   tolerance:
     abs: 0.01
   status: reproduced
+  evidence: independent
   note: 375/4.
 - id: ch4.req.rise_outer
   source: Eq. (60)
@@ -96,6 +104,7 @@ claims:
   tolerance:
     abs: 0.1
   status: reproduced
+  evidence: independent
   note: 1.8/93.75.
 - id: ch4.req.settling_outer
   source: Eq. (61)
@@ -106,6 +115,7 @@ claims:
   tolerance:
     abs: 0.1
   status: reproduced
+  evidence: independent
   note: t_r/0.2 (see ch4.req.settling_inner for the '2 %' wording).
 - id: ch4.req.sigma_outer
   source: Eq. (63)
@@ -116,6 +126,7 @@ claims:
   tolerance:
     abs: 0.1
   status: reproduced
+  evidence: independent
   note: 'ln(0.01)/0.096 = -47.97; printed -47.9 (truncated) here and +47.97 in §4.2.1.2: the sign is inconsistent
     with Eq. (58).'
 - id: ch4.model.eq76
@@ -128,6 +139,7 @@ claims:
   tolerance:
     abs: 0
   status: reproduced
+  evidence: independent
   note: Solved symbolically from Eq. (69)-(72).
 - id: ch4.model.eq84
   source: Eq. (84)
@@ -139,6 +151,7 @@ claims:
   tolerance:
     abs: 0
   status: reproduced
+  evidence: independent
   note: Printed with J and B standing for J_t = J + J_c/K_r^2 and B_t = B + B_c/K_r^2 (Eq. (83)); derived
     from Eq. (69)-(72) with the reflected load of Eq. (80).
 - id: ch4.model.eq85
@@ -151,6 +164,7 @@ claims:
   tolerance:
     abs: 0
   status: reproduced
+  evidence: independent
   note: Eq. (84) with K_r = 1/K_g, divided through by L_a J (J, B standing for J_t, B_t).
 - id: ch4.model.eq88
   source: Eq. (88)
@@ -162,6 +176,7 @@ claims:
   tolerance:
     abs: 0
   status: reproduced
+  evidence: independent
   note: The thesis solves the characteristic polynomial with B = 0 (not stated); our p_1 is the + root
     of L_a J s^2 + R_a J s + k_m^2.
 - id: ch4.model.eq89
@@ -174,6 +189,7 @@ claims:
   tolerance:
     abs: 0
   status: reproduced
+  evidence: independent
   note: The second equality of Eq. (89) is exact. The model itself drops B and the gear ratio (gain 1/k_m
     instead of 1/(k_m K_r)), and its slow pole -k_m^2/(R_a J_t) = -6.19 differs from the true -6.5625
     by the neglected B_T/J_t = 0.37.
@@ -186,6 +202,7 @@ claims:
   tolerance:
     rel: 0.0001
   status: reproduced
+  evidence: independent
   note: M22/K_r^2 with the printed M22 = 2.3918e-3 kg*m^2.
 - id: ch4.plant.J_t
   source: §4.1.3, p. 34
@@ -196,6 +213,7 @@ claims:
   tolerance:
     abs: 1.0e-11
   status: reproduced
+  evidence: independent
   note: J_m + M22/K_r^2 with M22 = 2.3918e-3 kg*m^2 as printed (§4.1.3). The Chapter 2 claim on M22 suspects
     a unit slip (2.3918e5 g*mm^2 = 2.3918e-4 kg*m^2); with it J_t = 3.02e-8 and the drive is 2.5 times
     faster (slow pole -16.75).
@@ -214,6 +232,7 @@ claims:
   tolerance:
     rel: 0.0001
   status: reproduced
+  evidence: independent
   note: Reproduced only with the unrounded mean motor constant 2.2809e-3 V*s (Appendix A.3); with Table
     5.1's 2.28e-3 the numerator and constant term are 9.200e6 and 4.764e6. R_a = 10.9 ohm (multimeter),
     L_a = 15.002 uH, B_T, J_t as above.
@@ -226,6 +245,7 @@ claims:
   tolerance:
     abs: 1000
   status: reproduced
+  evidence: independent
   note: -7.2657e5, printed truncated as -7.26e5.
 - id: ch4.plant.slow_pole
   source: §4.2.1.1, p. 38 (pole-zero plot)
@@ -236,6 +256,7 @@ claims:
   tolerance:
     rel: 0.0001
   status: reproduced
+  evidence: independent
   note: Ours -6.56254; the printed -6.5624 is reproduced to the digit with k_m rounded to 2.2809e-3 (as
     in Appendix A).
 - id: ch4.plant.slow_pole_text
@@ -247,6 +268,7 @@ claims:
   tolerance:
     abs: 0.01
   status: deviates
+  evidence: independent
   note: The text's '-4.67' contradicts Eq. (87)/(92), whose roots are -6.5625 and -7.2657e5, and the same
     paragraph's pole-zero reading -6.5624. It would need J_t = 1.083e-7 kg*m^2 (M22 = 3.83e-3 kg*m^2),
     e.g. an earlier inertia estimate (with the payload of §2.8.5?); most likely a remnant of an earlier
@@ -260,6 +282,7 @@ claims:
   tolerance:
     rel: 0.0001
   status: deviates
+  evidence: independent
   note: 'Eq. (90)''s R_a J_t/k_m^2 is 0.1615 s. The printed 2.6955 s is J_t/B_T (claim ch4.plant.tau_m_j_over_b),
     the ''≈ J/B'' of Eq. (90). That approximation needs k_m^2/R_a << B, but here k_m^2/R_a = 4.8e-7 N*m*s
     is 17 times B_T: back-EMF damping dominates. The true dominant time constant is 1/6.5625 = 0.152 s.'
@@ -272,6 +295,7 @@ claims:
   tolerance:
     rel: 0.0001
   status: reproduced
+  evidence: independent
   note: 'What the thesis computed for tau_m: J_t/B_T = 77.09e-9/2.86e-8.'
 - id: ch4.plant.tau_e
   source: Eq. (91), p. 36
@@ -282,6 +306,7 @@ claims:
   tolerance:
     rel: 0.0001
   status: reproduced
+  evidence: independent
   note: L_a/R_a with the multimeter R_a.
 - id: ch4.fig4_3.rise
   source: §4.1.3, Fig. 4.3
@@ -292,6 +317,7 @@ claims:
   tolerance:
     abs: 0.001
   status: deviates
+  evidence: independent
   note: The exact 10-90 % rise of Eq. (87) is ln 9/6.5625 = 0.3348 s (dominated by the slow pole); the
     printed 0.338 s is 1 % longer, the error of a coarse simulation grid (python-control's default grid
     gives 0.340 s). Not a model difference.
@@ -304,6 +330,7 @@ claims:
   tolerance:
     abs: 0.06
   status: reproduced
+  evidence: independent
   note: '2 % band: 0.596 s.'
 - id: ch4.fig4_3.steady_state
   source: §4.1.3, Fig. 4.3
@@ -314,6 +341,7 @@ claims:
   tolerance:
     abs: 0.01
   status: reproduced
+  evidence: independent
   note: 'DC gain of Eq. (87): k_m/(K_r (B_T R_a + k_m^2)) per volt.'
 - id: ch4.fig4_4.measured
   source: §4.1.3, Fig. 4.4
@@ -324,6 +352,7 @@ claims:
   tolerance:
     rel: 0
   status: not-reproducible
+  evidence: simulation-vs-measurement
   note: The measured step responses (5 V, sampled at 500-900 us) are not published. The notebook shows
     the linear model at 5 V and a SIMULATED nonlinear drive (Coulomb friction tau_T,dry, break-away at
     k_m * 95 mA). The simulation shows that a 5 V step cannot produce a visible stiction notch (459 mA
@@ -339,6 +368,7 @@ claims:
   tolerance:
     abs: 0.01
   status: reproduced
+  evidence: independent
   note: 'DC gain of Eq. (87) times the slow pole: 1.9303 * 6.5625.'
 - id: ch4.eq93.pole
   source: Eq. (93)
@@ -349,6 +379,7 @@ claims:
   tolerance:
     abs: 0.001
   status: reproduced
+  evidence: independent
   note: The slow pole of Eq. (87) (-6.5625); neglecting L_a gives -6.56248.
 - id: ch4.inner.p_gain
   source: §4.2.1.1, Fig. 4.8
@@ -359,6 +390,7 @@ claims:
   tolerance:
     rel: 0.01
   status: reproduced
+  evidence: independent
   note: A sisotool design choice, so ours is the least P gain whose loop rises (10-90 %) within the 4.8
     ms requirement, 35.62 (first-order plant Eq. (93)); the thesis stopped at 35.9, 0.8 % above it. Tolerance
     1 % for a hand-tuned value.
@@ -371,6 +403,7 @@ claims:
   tolerance:
     abs: 0.1
   status: reproduced
+  evidence: independent
   note: 10-90 % on Eq. (93) with K = 35.9 (4.76 ms; printed 4.7, truncated).
 - id: ch4.inner.p_settling
   source: §4.2.1.1, Fig. 4.8
@@ -381,6 +414,7 @@ claims:
   tolerance:
     abs: 0.1
   status: reproduced
+  evidence: independent
   note: 2 % band.
 - id: ch4.inner.p_ess
   source: §4.2.1.1, Fig. 4.8
@@ -391,6 +425,7 @@ claims:
   tolerance:
     abs: 0.002
   status: deviates
+  evidence: independent
   note: 1/(1 + 35.9 * 1.9303) = 0.0142, which rounds to 0.01, not 0.02. A gain of 25.4 would give 0.02
     (the text first tries lower gains); or the error was read from the plot.
 - id: ch4.inner.origin_lag
@@ -406,6 +441,7 @@ claims:
   tolerance:
     abs: 0.1
   status: deviates
+  evidence: independent
   note: '''Ideally a pole and a zero placed at 0'': the limit z, p -> 0 of K (s+z)/(s+p) is the P loop
     judged against a final value of 1 (K = 35.9): 5.06 ms and 11.14 ms. The printed 5.2/11.5 ms are 3
     % longer; the thesis''s actual near-origin placement and gain are not given, so the residual cannot
@@ -419,6 +455,7 @@ claims:
   tolerance:
     abs: 0.1
   status: reproduced
+  evidence: independent
   note: 10-90 % on Eq. (93) with C_1 (1.44 ms; full Eq. (87) gives the same).
 - id: ch4.inner.lag_settling
   source: §4.2.1.1, Fig. 4.10
@@ -429,6 +466,7 @@ claims:
   tolerance:
     abs: 0.5
   status: deviates
+  evidence: independent
   note: 'At 2 % ours is 10.8 ms: the closed-loop pole at -62.2 next to the compensator zero at -60 leaves
     a slow tail (the 2.75 % overshoot is that tail). The printed ''~5 ms'' is the time of the peak (4.96
     ms): the thesis read ''settled'' where the fast transient ends. No standard band gives 5 ms (5 %:
@@ -442,16 +480,18 @@ claims:
   tolerance:
     abs: 0.01
   status: reproduced
+  evidence: independent
   note: The slow pole-zero doublet's tail, peaking at 4.96 ms.
 - id: ch4.inner.lag_ess
   source: §4.2.1.1, Fig. 4.10
-  quantity: 'lag velocity loop: steady-state error (thesis: zero)'
+  quantity: 'lag velocity loop: steady-state error (thesis implies 0: ''zero steady state error'')'
   unit: rad/s
   thesis: 0
   ours: 0.000470727332697
   tolerance:
     abs: 0.001
   status: reproduced
+  evidence: independent
   note: 'Not exactly zero: a lag leaves 1/(1 + 1100 * 1.9303) = 4.7e-4.'
 - id: ch4.outer.eq97
   source: Eq. (97)
@@ -470,6 +510,7 @@ claims:
   tolerance:
     rel: 0.001
   status: reproduced
+  evidence: independent
   note: Derived as C_1 G/(s (1 + C_1 G)) with the reduced plant Eq. (93); tolerance rel 1e-3 (one unit
     of 1393).
 - id: ch4.outer.k1_rise
@@ -481,6 +522,7 @@ claims:
   tolerance:
     abs: 0.1
   status: reproduced
+  evidence: independent
   note: 'Closed loop with K = 1: a dominant pole at ~-1 (10-90 %).'
 - id: ch4.outer.k1_settling
   source: §4.2.1.2, Fig. 4.12
@@ -491,6 +533,7 @@ claims:
   tolerance:
     abs: 0.01
   status: reproduced
+  evidence: independent
   note: '2 % band (a dominant pole at about -1 s^-1: ln 50 = 3.91 s).'
 - id: ch4.outer.rise
   source: §4.2.1.2, Fig. 4.14
@@ -501,6 +544,7 @@ claims:
   tolerance:
     abs: 1
   status: reproduced
+  evidence: independent
   note: '10-90 %: 17.9 ms (printed 17, truncated).'
 - id: ch4.outer.settling
   source: §4.2.1.2, Fig. 4.14
@@ -511,17 +555,19 @@ claims:
   tolerance:
     abs: 1
   status: reproduced
+  evidence: independent
   note: 2 % band, continuous loop with the reduced plant Eq. (93) (the full Eq. (87) gives the same to
     0.1 ms).
 - id: ch4.outer.ess
   source: §4.2.1.2, Fig. 4.14
-  quantity: 'position loop: steady-state error'
+  quantity: 'position loop: steady-state error (thesis implies 0: ''zero steady state error'')'
   unit: rad
   thesis: 0
   ours: 0.0
   tolerance:
     abs: 1.0e-09
   status: reproduced
+  evidence: independent
   note: 'Type-1 loop (the integrator of Eq. (97)): DC gain exactly 1.'
 - id: ch4.digital.d1
   source: Eq. (99)
@@ -538,6 +584,7 @@ claims:
   tolerance:
     abs: 0.0001
   status: reproduced
+  evidence: independent
   note: 'Zero-order hold of C_1 at 800 us: gain 110, zero 0.95212, pole 0.99521. The matched-pole-zero
     and Tustin maps give zero 0.9531 and gain 112.4, so the printed Eq. (99) is the ZOH map, as stated.'
 - id: ch4.digital.inner_rise
@@ -549,6 +596,7 @@ claims:
   tolerance:
     abs: 0.05
   status: deviates
+  evidence: independent
   note: 'Depends on the discretization. A sampled loop (ZOH plant at 800 us) crosses both 10 % and 90
     % at the first sample: python-control reports 0 (0.8 ms at best). The hybrid loop (continuous drive
     Eq. (87), D_1 sampling and holding - a Simulink model with a discrete controller) rises in 0.575 ms;
@@ -562,6 +610,7 @@ claims:
   tolerance:
     abs: 0.1
   status: deviates
+  evidence: independent
   note: No definition gives 1 ms. After the first-sample peak at 0.8 ms the response sits ~3 % high on
     the slow lag tail and enters the 2 % band at 10.6 ms (hybrid; sampled 11.2 ms); the 5 % band gives
     1.4 ms (hybrid) / 1.6 ms (sampled). As for Fig. 4.10, the thesis read 'settled' where the fast transient
@@ -575,6 +624,7 @@ claims:
   tolerance:
     abs: 0.1
   status: reproduced
+  evidence: independent
   note: 'Reproduced by the hybrid loop (continuous drive Eq. (87) with D_1: 11.20 %); sampling with the
     reduced plant Eq. (93) gives 11.24 %, with the full Eq. (87) 11.05 %. The overshoot is the first sample:
     110 V applied for 0.8 ms.'
@@ -587,6 +637,7 @@ claims:
   tolerance:
     abs: 1
   status: reproduced
+  evidence: independent
   note: 'Multirate hybrid: D_1 at 800 us, D_2 at 3.2 ms, continuous drive (14.6 ms). Sampled at 3.2 ms
     only it would be 12.8 ms.'
 - id: ch4.digital.outer_settling
@@ -598,6 +649,7 @@ claims:
   tolerance:
     abs: 1
   status: deviates
+  evidence: independent
   note: The multirate hybrid loop settles (2 %) at 28.3 ms, 9 % later than printed; sampled at 3.2 ms
     28.8 ms, with a 5 % band 20.9 ms. No discretization we tried gives 26 ms; the rise time and the continuous
     34 ms agree, so most likely a reading of the plot (cf. the other settling times of §4.2).
@@ -611,6 +663,7 @@ claims:
   tolerance:
     abs: 0
   status: reproduced
+  evidence: independent
   note: Derived from D_1(z) = K (z - z0)/(z - p0) by z^-1 -> one-sample delay, with our ZOH coefficients
     at the printed 4 decimals. Iterated sample by sample it matches python-control's simulation of D_1
     to 1e-9. The printed 4-decimal coefficients give a DC gain of 1097.7 instead of 1100.
@@ -624,4 +677,112 @@ claims:
   tolerance:
     abs: 0
   status: reproduced
+  evidence: independent
   note: 'A gain needs no conversion (Eq. (100)): u[k] = 112.26 e[k], derived from D_2(z) the same way.'
+- id: ch4.req.sample_rate
+  source: §4.1, p. 28
+  quantity: the sampling rate of the 800 us worst-case loop ('800[us] or 1.25[kHz]')
+  unit: kHz
+  kind: number
+  thesis: 1.25
+  ours: null
+  tolerance:
+    rel: 1.0e-09
+  status: not-reproducible
+  evidence: independent
+  note: ''
+- id: ch4.inner.zeta_text
+  source: §4.2.1.1, p. 38
+  quantity: damping ratio for M_p < 20 % as restated in the velocity-loop design ('zeta = .46')
+  unit: '-'
+  kind: number
+  thesis: 0.46
+  ours: null
+  tolerance:
+    abs: 0.005
+  status: not-reproducible
+  evidence: independent
+  note: 0.45595 rounds to 0.46 at two digits (Eq. (57) prints 0.457, ch4.req.zeta_inner).
+- id: ch4.req.sigma_outer_text
+  source: §4.2.1.2, p. 42
+  quantity: position-loop decay sigma = ln(1%)/t_s as restated in the outer-loop design
+  unit: 1/s
+  kind: number
+  thesis: 47.97
+  ours: null
+  tolerance:
+    abs: 0.01
+  status: not-reproducible
+  evidence: independent
+  note: 'The magnitude is right (ln(0.01)/0.096 = -47.97), the sign is not: Eq. (63) prints -47.9 for
+    the same formula, Eq. (58) +192 for its inner-loop counterpart (ch4.req.sigma_inner). As a decay rate
+    (poles left of -sigma) the positive value is the usual convention, so the slip is in the formula ln(1%)/t_s,
+    which needs a minus sign.'
+- id: ch4.req.max_speed
+  source: §4.1, p. 28
+  quantity: top speed of the drive (identified model, 5 V supply, Coulomb friction) against 'the maximum
+    speed for the drive is less approximately 8 [rad/s]'
+  unit: rad/s
+  kind: upper-bound
+  thesis: 8
+  ours: null
+  tolerance: {}
+  status: not-reproducible
+  evidence: independent
+  note: The identified model at the 5 V supply reaches 9.05 rad/s (appA.t51.omega_max, where Table 5.1's
+    7.6 rad/s is investigated).
+- id: ch4.model.poles_real
+  source: §4.1.3, p. 36
+  quantity: 'both roots of Eq. (88) are real and negative with the Eq. (87) numbers ((R_a J_t)^2 - 4 L_a
+    J_t k_m^2 > 0) (thesis implies 1: ''the two poles are real and negative'')'
+  unit: '-'
+  kind: number
+  thesis: 1
+  ours: null
+  tolerance:
+    abs: 0
+  status: not-reproducible
+  evidence: independent
+  note: The discriminant is positive by a factor of about 5e4 (printed in the cell).
+- id: ch4.model.p1_approx
+  source: §4.1.3, p. 36
+  quantity: 'the approximation p1 = -k_m^2/(R_a J_t), against the exact slow pole of Eq. (87) (thesis
+    implies -6.5624: ''the electro mechanical pole p1 = -k_m^2/(R_a J)'')'
+  unit: 1/s
+  kind: number
+  thesis: -6.5624
+  ours: null
+  tolerance:
+    rel: 0.01
+  status: not-reproducible
+  evidence: independent
+  note: 'The approximation gives -6.188, 5.7 % from the exact -6.5625. Cause tested in the cell: Eq. (88)-(89)
+    drop the viscous friction B_T; B_T R_a/k_m^2 = 0.060, and with it kept, -(k_m^2 + B_T R_a)/(R_a J_t)
+    = -6.5625, within 1e-5 of the exact pole. The condition L_a << R_a^2 J/k_m^2 holds by a factor of
+    about 1e5, so the inductance is not the cause.'
+- id: ch4.model.p2_approx
+  source: §4.1.3, p. 36
+  quantity: 'the approximation p2 = -R_a/L_a, against the electrical pole of Eq. (87) (thesis implies
+    -726000: ''electrical pole p2 = -R_a/L_a'')'
+  unit: 1/s
+  kind: number
+  thesis: -726000.0
+  ours: null
+  tolerance:
+    abs: 1000
+  status: not-reproducible
+  evidence: independent
+  note: -R_a/L_a = -7.2658e5 against the exact -7.2657e5, printed -7.26e5 (ch4.plant.fast_pole).
+- id: ch4.digital.outer_period
+  source: §4.2.2, Eq. (100), p. 44
+  quantity: 'outer-loop sampling period from ''at least 6 samples should be encountered before passing
+    the rise time interval'': t_r(outer)/6'
+  unit: ms
+  kind: number
+  thesis: 3.2
+  ours: null
+  tolerance:
+    abs: 0.005
+  status: not-reproducible
+  evidence: independent
+  note: 19.2 ms / 6 = 3.2 ms, Eq. (60) and the rule of §4.1 (the firmware's own period is ch5.firmware.outer_period).

@@ -12,6 +12,7 @@ claims:
   tolerance:
     rel: 0.02
   status: reproduced
+  evidence: companion
   note: 'Ours is the rate the firmware actually programs: 16 MHz / (8 x (UBRR0 + 1)) with U2X0 and UBRR0
     = 34, i.e. 57142.9 bit/s, -0.79 % from nominal; an 8N1 receiver tolerates about +-2 %, which is the
     tolerance.  (Arduino''s HardwareSerial programs UBRR0 = 16 without U2X0 at this rate, +2.1 %.)'
@@ -27,12 +28,14 @@ claims:
   regression:
     rel: 0.0001
   status: reproduced
+  evidence: companion
   note: 'Ours is the mean period between rising edges of the probe pin PB0, measured cycle-exactly in
     simavr over 3.4 s of simulated time of continuous serial traffic (mbotlib.controller.sim.serial_load_script);
     here one ATmega328P runs all six joints (the thesis: two per joint-controller ATmega328).'
 - id: ch5.firmware.loop_period_range
   source: §5.3, p. 52
-  quantity: shortest and longest control period under continuous serial traffic (a 'fixed loop time')
+  quantity: 'shortest and longest control period under continuous serial traffic (thesis implies [800,
+    800]: ''The JCM has a fixed loop time of 800 [us]'')'
   unit: us
   kind: number
   thesis:
@@ -44,12 +47,13 @@ claims:
   tolerance:
     rel: 0.01
   status: reproduced
+  evidence: companion
   note: The printed loop time is fixed; the tolerance is the 1 % jitter target of this work.  The timer
     interrupt waits until 512 cycles after the compare match and aligns to the cycle before it samples,
     so the period is exactly 12,800 cycles whatever the main loop was doing (its longest critical section
     is 363 cycles).
 - id: ch5.firmware.outer_period
-  source: Eq. (100), p. 50
+  source: §4.2.2, Eq. (100), p. 44
   quantity: period of the outer (position) loop, between rising edges of the probe pin PB1, same run
   unit: us
   kind: number
@@ -58,6 +62,7 @@ claims:
   tolerance:
     rel: 0.001
   status: reproduced
+  evidence: companion
   note: ''
 - id: ch5.firmware.tick_worst
   source: §4.1, p. 28; §5.3, p. 52
@@ -70,7 +75,47 @@ claims:
   ours: 195.312
   tolerance: {}
   status: reproduced
-  note: 'Deterministic run on the simulated ATmega328P at 16 MHz (3,125 cycles); the target of this work
+  evidence: companion
+  note: Deterministic run on the simulated ATmega328P at 16 MHz (3,125 cycles); the target of this work
     was 200 us.  Fixed-point difference equations (16 x 16-bit products, byte shifts, no division or float),
-    the six joints in assembly, the outer loops staggered over the ticks.  Before: 698 us worst (issue
-    6).'
+    the six joints in assembly, the outer loops staggered over the ticks.  An earlier floating-point version
+    took 698 us at worst.
+- id: ch5.driver.stall_current
+  source: §5.3, p. 52
+  quantity: stall current of one motor at the 5 V drive supply, V/R_a, against the motor driver IC's 0.6
+    A per phase
+  unit: A
+  kind: upper-bound
+  thesis: 0.6
+  ours: null
+  tolerance: {}
+  status: not-reproducible
+  evidence: independent
+  note: '5 V / 10.9 ohm = 0.459 A: the driver carries a stalled motor with 24 % margin (at 11.517 ohm,
+    the Table A.1 slope, 0.434 A).'
+- id: ch5.power.drive_supply
+  source: §5.3, p. 52
+  quantity: all six motors stalled at 5 V, 6 V/R_a, against the drive supply's 4 A
+  unit: A
+  kind: upper-bound
+  thesis: 4
+  ours: null
+  tolerance: {}
+  status: not-reproducible
+  evidence: independent
+  note: Six stalled motors draw 2.75 A.
+- id: ch5.adc.latency
+  source: §6.4, p. 61; §5.3, p. 52
+  quantity: duration of one ATmega328 ADC conversion at 16 MHz with the Arduino core's prescaler of 128,
+    against 'the average latency for the ADC in an ATmega is greater than a 100 [us]'
+  unit: us
+  kind: lower-bound
+  thesis: 100
+  ours: null
+  tolerance: {}
+  status: not-reproducible
+  evidence: independent
+  note: '13 ADC clock cycles per normal conversion (ATmega328P datasheet, §24.4; 25 for the first) at
+    16 MHz/128 = 125 kHz: 104 us. The prescaler of 128 is what the Arduino core''s init() sets for a 16
+    MHz clock (the firmware of §5.4 uses the Arduino library); the datasheet allows a 50-200 kHz ADC clock
+    for 10-bit resolution, i.e. 65-260 us per conversion.'

@@ -10,19 +10,22 @@ claims:
   ours: null
   tolerance: {}
   status: not-reproducible
+  evidence: independent
   note: 'The path of Fig. 6.1 is not given, so the figure and its 0.08 m threshold cannot be recomputed.
     The notebook shows the same analysis on a vertical path through the workspace: the manipulability
     falls to zero at the stretched-arm boundary |p| = a3 + d5 = 110 mm (the q = 0 singularity the thesis
     names), and the 0.08 m mark is drawn for comparison.'
 - id: ch6.fig6_4.z_error_largest
   source: §6.3, Fig. 6.4
-  quantity: the largest Cartesian tracking error is along z (1 = yes), resolved-rate helix tracking
+  quantity: 'the largest Cartesian tracking error is along z, resolved-rate helix tracking (thesis implies
+    1: ''significant error in the z-axis, with tolerable error in the x and y-axis'')'
   unit: '-'
   thesis: 1
   ours: 0.0
   tolerance:
     abs: 0
   status: deviates
+  evidence: independent
   note: 'With exact kinematics the open-loop resolved-rate scheme tracks the helix to tens of micrometres,
     with the largest error in y (then x, then z); the error is the first-order integration error of the
     fixed 10 ms step and vanishes with a position feedback term. The thesis''s ''significant error in
@@ -41,6 +44,7 @@ claims:
   ours: 0.000123928495697
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch6.fig6_7.velocity_error_discrete
   source: §6.4, Fig. 6.7
@@ -51,6 +55,7 @@ claims:
   ours: 0.0288
   tolerance: {}
   status: deviates
+  evidence: independent
   note: The digital loop (D1, D2 with ZOH) exceeds 0.02 rad/s for 0.4 % of the run, peaking at 0.029 rad/s
     at the first outer-loop sample (t = 3.2 ms, before the position loop updates its speed command) and
     briefly where the blends switch the acceleration; the continuous loop stays within 0.0053 rad/s (ch6.fig6_7.velocity_error_continuous).
@@ -65,6 +70,7 @@ claims:
   ours: 3.25636686292e-05
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch6.fig6_7.velocity_error_continuous
   source: §6.4, Fig. 6.7
@@ -75,6 +81,7 @@ claims:
   ours: 0.00530644101712
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch6.conclusion.velocity_error
   source: §7.2
@@ -87,6 +94,7 @@ claims:
   tolerance:
     rel: 0.25
   status: deviates
+  evidence: independent
   note: 'The conclusion''s ''velocity with an error of 0.0018'' is 16x below the simulated peak velocity
     error (0.029 rad/s digital, 0.0053 rad/s continuous) and contradicts §6.4''s ''less than 0.02 rad/s'',
     which the simulation supports. Most likely a transcription slip: 0.0018 looks like §6.4''s position
@@ -102,6 +110,7 @@ claims:
   tolerance:
     rel: 0.25
   status: deviates
+  evidence: independent
   note: The conclusion's 'position with an error of 0.018 [rads^-1]' is 145x the simulated peak position
     error (1.2e-4 rad) and carries a velocity unit; §6.4's 'less than 1.8e-4 rad' is what the simulation
     supports. Most likely the two values of §6.4 were swapped and their decimals shifted when the conclusion
@@ -115,6 +124,7 @@ claims:
   ours: null
   tolerance: {}
   status: not-reproducible
+  evidence: simulation-vs-measurement
   note: The measured datasets are not published (nor the trajectory's duration). The notebook runs the
     trajectory on the controller firmware in the loop (simulated MCU and drive) instead, and compares
     it with the Python simulation of the same loop.
@@ -129,6 +139,7 @@ claims:
   tolerance:
     rel: 0.25
   status: reproduced
+  evidence: simulation-vs-measurement
   note: 'SIMULATED, not measured: the thesis''s controller (Eq. (101)-(102), fixed point, 14-bit sensor)
     on our drive model; the tolerance is the thesis''s "approximately".  Of the size measured, and the
     cause is identified: the velocity loop hunts in a saturated limit cycle (drive at +-5 V in 70 % of
@@ -138,3 +149,47 @@ claims:
     count per tick of speed quantization is 53 V at the gain of 110.  With the printed inertia and an
     ideal sensor the same run tracks to 0.3 mrad.  simulate_cascade of the same loop: 7.0 mrad.  Depends
     on the reconstructed d5 through the mean link inertia.'
+- id: ch6.fig6_5.z_joints
+  source: §6.3, Fig. 6.5
+  quantity: 'the two joints whose motion contributes most to the z motion of the resolved-rate helix (joint
+    numbers, ascending): ''the joints 2 and 5 are in use for the major movement of the z-axis'''
+  unit: '-'
+  kind: number
+  thesis:
+  - 2
+  - 5
+  ours: null
+  tolerance:
+    abs: 0
+  status: not-reproducible
+  evidence: independent
+  note: 'Ours: the joints with the largest integral of |J_z,i(q) qdot_i| along the helix, from the start
+    pose of the resolved-rate run (ch6.fig6_4.z_error_largest).'
+- id: ch6.fig6_6.degrees
+  source: §6.4, p. 59
+  quantity: end of the simulated test trajectory in degrees ('0[rad] to 0.5[rad] (0[Deg] to 30[deg])')
+  unit: deg
+  kind: number
+  thesis: 30
+  ours: null
+  tolerance:
+    abs: 0.5
+  status: not-reproducible
+  evidence: independent
+  note: 0.5 rad is 28.65 deg; the text rounds it to 30 deg. The simulation uses the radian value (0.5
+    rad).
+- id: ch6.fig6_8.degrees
+  source: §6.4, p. 60
+  quantity: start and end of the measured test trajectory in degrees ('0.0175[rad] to 1[rad] (1[Deg] to
+    57[deg])')
+  unit: deg
+  kind: number
+  thesis:
+  - 1
+  - 57
+  ours: null
+  tolerance:
+    abs: 0.5
+  status: not-reproducible
+  evidence: independent
+  note: ''

@@ -12,6 +12,7 @@ claims:
   tolerance:
     abs: 0.01
   status: deviates
+  evidence: independent
   note: The two point triples are not congruent (side lengths 4.90, 5.48, 6.78 against 4.47, 4.12, 5.74),
     so no rigid transform maps one onto the other; the least-squares T (a 21.2 deg rotation, mostly about
     z, and a translation) leaves residuals 0.36, 0.59, 0.81 (FRE 0.61; no unit printed). The text states
@@ -32,6 +33,7 @@ claims:
   tolerance:
     abs: 0.1
   status: deviates
+  evidence: independent
   note: 'Ours is 10.9 mm from the thesis. No rigid registration of the printed landmarks can give the
     printed point: with Eq. (48), |T x - CP_t| = |x - CP_m| = 7.23 mm for any rotation, any correspondence
     order, R or R^T, with or without the reflection guard, but the printed point is 13.50 mm from the
@@ -44,3 +46,24 @@ claims:
     the printed workspace value comes from another registration run or landmark set, or is mistyped; the
     thesis gives no way to tell. Landmark residuals 1.48, 1.26, 1.70, 0.93 mm (FRE 1.38 mm), against the
     0.3 mm requirement of §1.1.'
+- id: ch6.table6_1.measure
+  source: §6.5.3, Table 6.1
+  quantity: 'distance of each of the four ''Measure'' points from the model set position [4, 6, 18.5]
+    mm, both in the model frame, against the 0.3 mm placement tolerance of §1.1 (thesis implies [0, 0,
+    0, 0]: ''the manipulators physical positioning of the said targets was measured'')'
+  unit: mm
+  kind: number
+  thesis:
+  - 0
+  - 0
+  - 0
+  - 0
+  ours: null
+  tolerance:
+    abs: 0.3
+  status: not-reproducible
+  evidence: input
+  note: 'The measured points lie 1.1-2.3 mm from the set position (the table gives them in the model frame,
+    not in the workspace frame of the printed target), four to eight times the 0.3 mm requirement. A restated
+    measurement, not a computation from the thesis''s inputs: the thesis itself says the results ''show
+    some deviation from the expected target''.'
