@@ -368,3 +368,18 @@ def urdf(kin: MDHModel | None = None, links: LinkInertia | None = None) -> str:
 
 def _fmt(values: ArrayLike) -> str:
     return " ".join(f"{float(v):.12g}" for v in np.asarray(values).ravel())
+
+
+def physically_consistent(inertia: ArrayLike) -> NDArray[np.bool_]:
+    """Whether each inertia tensor (Eq. (35), ``(..., 3, 3)``) can belong to a rigid body:
+    positive definite, with principal moments satisfying the triangle inequality
+    ``I_a + I_b >= I_c`` (Tables 2.2-2.3 are CAD outputs, so they must be)."""
+    tensors = np.asarray(inertia, dtype=float)
+    if tensors.shape[-2:] != (3, 3):
+        raise ValueError(f"inertia tensors must have shape (..., 3, 3), got {tensors.shape}")
+    if not np.allclose(tensors, np.swapaxes(tensors, -1, -2)):
+        raise ValueError("inertia tensors must be symmetric")
+    moments = np.linalg.eigvalsh(tensors)
+    scale = np.abs(moments).max(axis=-1, keepdims=True)
+    triangle = moments.sum(axis=-1, keepdims=True) - 2 * moments >= -1e-12 * scale
+    return (moments.min(axis=-1) > 0) & np.all(triangle, axis=-1)

@@ -12,10 +12,13 @@ threshold (Nakamura and Hanafusa; Chiaverini).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .control import Cascade, simulate_cascade
+from .drive import Drive
 from .kinematics import MDHModel, fkine, jacobian, mbot
 
 Array = NDArray[np.float64]
@@ -107,3 +110,23 @@ def resolved_rate(q0: ArrayLike, path: CartesianPath, model: MDHModel | None = N
         out_q[k], out_qd[k], out_p[k], out_w[k], out_l[k] = q, qd, pose[:3, 3], w, damping
         q = q + qd * dt[k]
     return RateResult(path.t, out_q, out_qd, out_p, path.position - out_p, out_w, out_l)
+
+
+def through_servos(run: RateResult, path: CartesianPath, drive: Drive, cascade: Cascade,
+                   model: MDHModel | None = None, **servo: Any) -> RateResult:
+    """A resolved-rate run (§6.3) with each joint following its angles through the cascaded
+    joint servo of §4.2 (:func:`mbotlib.control.simulate_cascade`, with the rates fed
+    forward), instead of ideally; ``error`` is then the Cartesian error the servos leave.
+
+    ``servo`` passes options to ``simulate_cascade`` (``voltage_limit``, ``friction``, ...).
+    """
+    model = model or mbot()
+    q = np.empty_like(run.q)
+    for joint in range(run.q.shape[1]):
+        response = simulate_cascade(drive, cascade, run.t, run.q[:, joint], run.qd[:, joint],
+                                    feedforward=True, **servo)
+        q[:, joint] = np.interp(run.t, response.time, response.theta)
+    position = fkine(q, model)[:, :3, 3]
+    w = np.abs(np.linalg.det(jacobian(q, model)))
+    return RateResult(run.t, q, np.gradient(q, run.t, axis=0), position,
+                      path.position - position, w, np.zeros_like(run.t))

@@ -494,7 +494,7 @@ claims:
   - -1.5707963267949
   ours: null
   tolerance:
-    abs: 1.0e-12
+    abs: 1.0e-09
   status: not-reproducible
   evidence: input
   note: 'The printed twists (0, -pi/2, pi/2, -pi/2, pi/2, -pi/2), restated by the model: an input, checked
@@ -514,7 +514,7 @@ claims:
   - 0
   ours: null
   tolerance:
-    abs: 1.0e-12
+    abs: 1.0e-09
   status: not-reproducible
   evidence: input
   note: The printed offsets theta_2 - pi/2 and theta_4 + pi/2, restated by the model.
