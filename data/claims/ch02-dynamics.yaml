@@ -153,10 +153,16 @@ claims:
   - 1
   - 1
   - 1
-  ours: null
+  ours:
+  - 1.0
+  - 1.0
+  - 1.0
+  - 1.0
+  - 1.0
+  - 1.0
   tolerance:
     abs: 0
-  status: not-reproducible
+  status: reproduced
   evidence: independent
   note: Eq. (35) sign convention for the products; the opposite reading (the table as the tensor) is physical
     too (printed in the cell).
@@ -167,10 +173,10 @@ claims:
   unit: '-'
   kind: number
   thesis: 2
-  ours: null
+  ours: 2.0
   tolerance:
     abs: 0
-  status: not-reproducible
+  status: reproduced
   evidence: independent
   note: Depends on the reconstructed d5 = 60 mm (which was fitted to the size of the joint-2 torque, not
     to which joint is largest).

@@ -492,10 +492,16 @@ claims:
   - -1.5707963267949
   - 1.5707963267949
   - -1.5707963267949
-  ours: null
+  ours:
+  - 0.0
+  - -1.57079632679
+  - 1.57079632679
+  - -1.57079632679
+  - 1.57079632679
+  - -1.57079632679
   tolerance:
     abs: 1.0e-09
-  status: not-reproducible
+  status: reproduced
   evidence: input
   note: 'The printed twists (0, -pi/2, pi/2, -pi/2, pi/2, -pi/2), restated by the model: an input, checked
     so that the model cannot drift from the table.'
@@ -512,10 +518,16 @@ claims:
   - 1.5707963267949
   - 0
   - 0
-  ours: null
+  ours:
+  - 0.0
+  - -1.57079632679
+  - 0.0
+  - 1.57079632679
+  - 0.0
+  - 0.0
   tolerance:
     abs: 1.0e-09
-  status: not-reproducible
+  status: reproduced
   evidence: input
   note: The printed offsets theta_2 - pi/2 and theta_4 + pi/2, restated by the model.
 - id: ch2.dh.a_prev
@@ -532,10 +544,16 @@ claims:
   - 50
   - 0
   - 0
-  ours: null
+  ours:
+  - 0.0
+  - 0.0
+  - 0.0
+  - 50.0
+  - 0.0
+  - 0.0
   tolerance:
     abs: 1.0e-09
-  status: not-reproducible
+  status: reproduced
   evidence: independent
   note: a_3 = 50 mm is printed and sets the scale of Eq. (4) in the solve; the five lost cells come out
     zero from Eq. (4) alone, as §2.4 says.
@@ -551,10 +569,15 @@ claims:
   - 0
   - 0
   - 0
-  ours: null
+  ours:
+  - 0.0
+  - 0.0
+  - 0.0
+  - 0.0
+  - 0.0
   tolerance:
     abs: 1.0e-09
-  status: not-reproducible
+  status: reproduced
   evidence: independent
   note: Lost from the extracted table; Eq. (4) determines them as zero.
 - id: ch2.dh.d5

@@ -685,22 +685,22 @@ claims:
   unit: kHz
   kind: number
   thesis: 1.25
-  ours: null
+  ours: 1.25
   tolerance:
     rel: 1.0e-09
-  status: not-reproducible
+  status: reproduced
   evidence: independent
-  note: ''
+  note: 1/800 us.
 - id: ch4.inner.zeta_text
   source: §4.2.1.1, p. 38
   quantity: damping ratio for M_p < 20 % as restated in the velocity-loop design ('zeta = .46')
   unit: '-'
   kind: number
   thesis: 0.46
-  ours: null
+  ours: 0.455949810769
   tolerance:
     abs: 0.005
-  status: not-reproducible
+  status: reproduced
   evidence: independent
   note: 0.45595 rounds to 0.46 at two digits (Eq. (57) prints 0.457, ch4.req.zeta_inner).
 - id: ch4.req.sigma_outer_text
@@ -709,10 +709,10 @@ claims:
   unit: 1/s
   kind: number
   thesis: 47.97
-  ours: null
+  ours: -47.9705227707
   tolerance:
     abs: 0.01
-  status: not-reproducible
+  status: deviates
   evidence: independent
   note: 'The magnitude is right (ln(0.01)/0.096 = -47.97), the sign is not: Eq. (63) prints -47.9 for
     the same formula, Eq. (58) +192 for its inner-loop counterpart (ch4.req.sigma_inner). As a decay rate
@@ -725,12 +725,13 @@ claims:
   unit: rad/s
   kind: upper-bound
   thesis: 8
-  ours: null
+  ours: 9.05068058394
   tolerance: {}
-  status: not-reproducible
+  status: deviates
   evidence: independent
-  note: The identified model at the 5 V supply reaches 9.05 rad/s (appA.t51.omega_max, where Table 5.1's
-    7.6 rad/s is investigated).
+  note: §4.1's 'less approximately 8 rad/s' is exceeded by the identified model at the 5 V supply (9.05
+    rad/s with the total Coulomb friction, 9.65 rad/s without); Table 5.1's 7.6 rad/s satisfies it. The
+    gap is the one investigated at appA.t51.omega_max.
 - id: ch4.model.poles_real
   source: §4.1.3, p. 36
   quantity: 'both roots of Eq. (88) are real and negative with the Eq. (87) numbers ((R_a J_t)^2 - 4 L_a
@@ -738,10 +739,10 @@ claims:
   unit: '-'
   kind: number
   thesis: 1
-  ours: null
+  ours: 1.0
   tolerance:
     abs: 0
-  status: not-reproducible
+  status: reproduced
   evidence: independent
   note: The discriminant is positive by a factor of about 5e4 (printed in the cell).
 - id: ch4.model.p1_approx
@@ -751,10 +752,10 @@ claims:
   unit: 1/s
   kind: number
   thesis: -6.5624
-  ours: null
+  ours: -6.19150061036
   tolerance:
     rel: 0.01
-  status: not-reproducible
+  status: deviates
   evidence: independent
   note: 'The approximation gives -6.188, 5.7 % from the exact -6.5625. Cause tested in the cell: Eq. (88)-(89)
     drop the viscous friction B_T; B_T R_a/k_m^2 = 0.060, and with it kept, -(k_m^2 + B_T R_a)/(R_a J_t)
@@ -767,10 +768,10 @@ claims:
   unit: 1/s
   kind: number
   thesis: -726000.0
-  ours: null
+  ours: -726581.186527
   tolerance:
     abs: 1000
-  status: not-reproducible
+  status: reproduced
   evidence: independent
   note: -R_a/L_a = -7.2658e5 against the exact -7.2657e5, printed -7.26e5 (ch4.plant.fast_pole).
 - id: ch4.digital.outer_period
@@ -780,9 +781,9 @@ claims:
   unit: ms
   kind: number
   thesis: 3.2
-  ours: null
+  ours: 3.2
   tolerance:
     abs: 0.005
-  status: not-reproducible
+  status: reproduced
   evidence: independent
   note: 19.2 ms / 6 = 3.2 ms, Eq. (60) and the rule of §4.1 (the firmware's own period is ch5.firmware.outer_period).

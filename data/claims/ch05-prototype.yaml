@@ -87,9 +87,9 @@ claims:
   unit: A
   kind: upper-bound
   thesis: 0.6
-  ours: null
+  ours: 0.45871559633
   tolerance: {}
-  status: not-reproducible
+  status: reproduced
   evidence: independent
   note: '5 V / 10.9 ohm = 0.459 A: the driver carries a stalled motor with 24 % margin (at 11.517 ohm,
     the Table A.1 slope, 0.434 A).'
@@ -99,9 +99,9 @@ claims:
   unit: A
   kind: upper-bound
   thesis: 4
-  ours: null
+  ours: 2.75229357798
   tolerance: {}
-  status: not-reproducible
+  status: reproduced
   evidence: independent
   note: Six stalled motors draw 2.75 A.
 - id: ch5.adc.latency
@@ -111,9 +111,9 @@ claims:
   unit: us
   kind: lower-bound
   thesis: 100
-  ours: null
+  ours: 104.0
   tolerance: {}
-  status: not-reproducible
+  status: reproduced
   evidence: independent
   note: '13 ADC clock cycles per normal conversion (ATmega328P datasheet, §24.4; 25 for the first) at
     16 MHz/128 = 125 kHz: 104 us. The prescaler of 128 is what the Arduino core''s init() sets for a 16

@@ -21,19 +21,21 @@ claims:
     1: ''significant error in the z-axis, with tolerable error in the x and y-axis'')'
   unit: '-'
   thesis: 1
-  ours: 0.0
+  ours: null
   tolerance:
     abs: 0
-  status: deviates
+  status: not-reproducible
   evidence: independent
-  note: 'With exact kinematics the open-loop resolved-rate scheme tracks the helix to tens of micrometres,
-    with the largest error in y (then x, then z); the error is the first-order integration error of the
-    fixed 10 ms step and vanishes with a position feedback term. The thesis''s ''significant error in
-    the z-axis'' is therefore not a property of inverse-Jacobian control on this arm. Possible causes,
-    none checkable from the text: the joint servo dynamics or a coarse step in its Simulink model, another
-    start configuration (it names joints 2 and 5 as carrying z; here joints 2 and 4 do), or a ''wave''
-    with faster z motion than the single-turn helix assumed here. The path itself is read from an ambiguous
-    description and the start pose is not given.'
+  note: 'Not reproducible: the claim rests on a path and a start pose the text does not give (the ''wave
+    like trajectory'' is read here as one turn of a helix; no start configuration is printed). What could
+    be tested was: (1) the start pose: in all eight inverse-kinematics branches of the path''s first point
+    the largest open-loop error is along y (39-47 um in x, 56-57 um in y, 2-28 um in z, the Euler error
+    of the 10 ms step); (2) the joint servo dynamics: each joint following its resolved-rate angles through
+    the digital cascade of §4.2 (D1 at 800 us, D2 at 3.2 ms, velocity feed-forward, 5 V supply, Coulomb
+    friction and stiction; resolved_rate.through_servos) lags by less than 0.4 mrad and leaves the largest
+    error along y (57-58 um, z 5-28 um); (3) closing the loop on position removes the error altogether.
+    None makes z the largest. Earlier this entry recorded ours = 0 (deviates) from the kinematic run alone;
+    it is now not-reproducible because the remaining explanation (another path) cannot be tested.'
 - id: ch6.fig6_7.position_error_discrete
   source: §6.4, Fig. 6.7
   quantity: max |position error|, LSPB 0 -> 0.5 rad in 0.5 s, digital cascade (D1 at 800 us, D2 at 3.2
@@ -158,23 +160,29 @@ claims:
   thesis:
   - 2
   - 5
-  ours: null
+  ours:
+  - 2.0
+  - 4.0
   tolerance:
     abs: 0
-  status: not-reproducible
+  status: deviates
   evidence: independent
-  note: 'Ours: the joints with the largest integral of |J_z,i(q) qdot_i| along the helix, from the start
-    pose of the resolved-rate run (ch6.fig6_4.z_error_largest).'
+  note: 'Joints 2 and 4 carry the z motion in every one of the eight inverse-kinematics branches of the
+    start pose (printed in the cell). Joint 5 cannot: its axis passes through the wrist point and the
+    tool transform is a pure rotation (§2.2), so the position columns of the Jacobian for joints 5 and
+    6 are zero at every pose (checked along the run). The thesis''s ''2 and 5'' would need a tool point
+    off the wrist, which Table 2.1 and §2.2 exclude; most likely a slip for joint 4 (both joints 2 and
+    4 move in the same vertical plane at the start pose).'
 - id: ch6.fig6_6.degrees
   source: §6.4, p. 59
   quantity: end of the simulated test trajectory in degrees ('0[rad] to 0.5[rad] (0[Deg] to 30[deg])')
   unit: deg
   kind: number
   thesis: 30
-  ours: null
+  ours: 28.6478897565
   tolerance:
     abs: 0.5
-  status: not-reproducible
+  status: deviates
   evidence: independent
   note: 0.5 rad is 28.65 deg; the text rounds it to 30 deg. The simulation uses the radian value (0.5
     rad).
@@ -187,9 +195,11 @@ claims:
   thesis:
   - 1
   - 57
-  ours: null
+  ours:
+  - 1.00267614148
+  - 57.2957795131
   tolerance:
     abs: 0.5
-  status: not-reproducible
+  status: reproduced
   evidence: independent
-  note: ''
+  note: 0.0175 rad = 1.003 deg and 1 rad = 57.30 deg.

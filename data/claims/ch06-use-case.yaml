@@ -58,10 +58,14 @@ claims:
   - 0
   - 0
   - 0
-  ours: null
+  ours:
+  - 1.118034
+  - 2.291288
+  - 2.291288
+  - 2.061553
   tolerance:
     abs: 0.3
-  status: not-reproducible
+  status: deviates
   evidence: input
   note: 'The measured points lie 1.1-2.3 mm from the set position (the table gives them in the model frame,
     not in the workspace frame of the printed target), four to eight times the 0.3 mm requirement. A restated
