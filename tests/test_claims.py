@@ -58,6 +58,7 @@ claims:
   ours: 10.02
   tolerance: {rel: 0.01}
   status: reproduced
+  evidence: companion
 - id: t.bad
   source: "Eq. (2)"
   quantity: q
@@ -66,6 +67,7 @@ claims:
   ours: 12.0
   tolerance: {rel: 0.01}
   status: reproduced
+  evidence: independent
 - id: t.dev
   source: "Eq. (3)"
   quantity: q
@@ -74,6 +76,7 @@ claims:
   ours: [1.0, 2.5]
   tolerance: {abs: 0.1}
   status: deviates
+  evidence: independent
   note: a typo in the thesis
 - id: t.nr
   source: "Fig. 1"
@@ -82,6 +85,7 @@ claims:
   thesis: 1.0
   tolerance: {}
   status: not-reproducible
+  evidence: simulation-vs-measurement
   note: raw data not published
 - id: t.bound
   source: "§9"
@@ -92,6 +96,7 @@ claims:
   ours: 1.5
   tolerance: {}
   status: reproduced
+  evidence: independent
 - id: t.expr
   source: "Eq. (4)"
   quantity: identity
@@ -101,6 +106,17 @@ claims:
   ours: "1"
   tolerance: {}
   status: reproduced
+  evidence: independent
+- id: t.floor
+  source: "§9"
+  quantity: latency above 100
+  unit: us
+  kind: lower-bound
+  thesis: 100
+  ours: 104.0
+  tolerance: {}
+  status: reproduced
+  evidence: independent
 """
 
 
@@ -163,9 +179,12 @@ def test_malformed_ledger(tmp_path):
 
 def test_counts_and_cli(ledger_dir, capsys):
     by_status, by_chapter = claims.counts()
-    assert by_status["reproduced"] == 4 and by_chapter["9"]["deviates"] == 1
+    assert by_status["reproduced"] == 5 and by_chapter["9"]["deviates"] == 1
     assert claims.main([]) == 1  # t.bad is inconsistent
-    assert "PROBLEM t.bad" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "PROBLEM t.bad" in out
+    assert "4 of 7 claims are reproduced from independent inputs" in out
+    assert "1 more agree but are not evidence that the thesis holds (1 companion)" in out
 
 
 def test_chapter_names_and_counts_table(ledger_dir):
@@ -173,5 +192,86 @@ def test_chapter_names_and_counts_table(ledger_dir):
     assert claims.chapter_name("A") == "Appendix A: Drive parameter identification"
     assert claims.chapter_name("9") == "Chapter 9"
     table = claims.counts_table().splitlines()
-    assert table[2] == "| Chapter 9 | 4 | 1 | 1 | 6 |"
-    assert table[-1] == "| **all** | **4** | **1** | **1** | **6** |"
+    assert table[2] == "| Chapter 9 | 5 | 1 | 1 | 7 |"
+    assert table[-1] == "| **all** | **5** | **1** | **1** | **7** |"
+
+
+def test_lower_bound(ledger_dir):
+    assert claims.check("t.floor", 104.0).status == "reproduced"
+    assert claims._close("lower-bound", 99.0, 100.0, {}) is False
+    assert claims._close("lower-bound", 99.0, 100.0, {"abs": 1.0}) is True
+
+
+def test_evidence_is_required_and_known(tmp_path):
+    (tmp_path / "x.yaml").write_text(LEDGER.replace("  evidence: companion\n", "", 1))
+    with pytest.raises(claims.DataError, match=r"t.good.*missing field\(s\) \['evidence'\]"):
+        claims.load_ledger(tmp_path)
+    (tmp_path / "x.yaml").write_text(LEDGER.replace("evidence: companion", "evidence: hearsay"))
+    with pytest.raises(claims.DataError, match="evidence 'hearsay' is not one of"):
+        claims.load_ledger(tmp_path)
+
+
+def test_only_independent_reproductions_hold(ledger_dir):
+    held = {c.id for c in claims.holding()}
+    assert held == {"t.bad", "t.bound", "t.expr", "t.floor"}  # not t.good: companion
+    by_kind = claims.evidence_counts()
+    assert by_kind["companion"]["reproduced"] == 1
+    assert by_kind["simulation-vs-measurement"]["not-reproducible"] == 1
+    table = claims.evidence_table().splitlines()
+    assert table[2].startswith("| `independent` |") and table[2].endswith("| 4 | 1 | 0 | 5 |")
+
+
+def test_thesis_implies_label(tmp_path):
+    implied = LEDGER.replace("quantity: latency above 100",
+                             "quantity: \"latency (thesis implies 100: 'more than 100')\"")
+    (tmp_path / "x.yaml").write_text(implied)
+    assert claims.load_ledger(tmp_path)["t.floor"].problems() == []
+    (tmp_path / "x.yaml").write_text(implied.replace("implies 100:", "implies 90:"))
+    assert any("differs from thesis" in p
+               for p in claims.load_ledger(tmp_path)["t.floor"].problems())
+    (tmp_path / "x.yaml").write_text(implied.replace(": 'more than 100')", ", more than 100)"))
+    assert any("is labelled" in p for p in claims.load_ledger(tmp_path)["t.floor"].problems())
+
+
+def test_real_ledger_evidence():
+    """Every entry says what kind of evidence it is; the kinds the ledger depends on are
+    classified as such (values fitted to, inputs, this project's code, simulations against
+    measurements are not counted as the thesis holding)."""
+    ledger = claims.load_ledger()
+    assert all(c.evidence in claims.EVIDENCE for c in ledger.values())
+    expected = {"ch2.gravity.tau2_max": "reconstruction-input", "ch2.inertia.m22_mean":
+                "reconstruction-input", "ch2.inertia.conclusion_floor": "input",
+                "appA.t51.R_a": "input", "appC.commands.count": "companion",
+                "ch6.fig6_8.position_error": "simulation-vs-measurement"}
+    assert {cid: ledger[cid].evidence for cid in expected} == expected
+    assert all(c.evidence == "companion" for cid, c in ledger.items() if cid.startswith("ch5.firmware"))
+    holding = claims.holding(ledger)
+    assert holding and all(c.evidence == "independent" for c in holding)
+
+
+#: A ledger id as cited in prose: ``ch2.gravity.tau2_max``, ``appA.t51.omega_max``, or a
+#: family ``ch2.dh.*``.
+CITED = re.compile(r"(?<![\w/.])((?:ch\d|app[A-D])\.[A-Za-z_]\w*(?:\.(?:\w+|\*))*)")
+
+
+def _cited_ids(text):
+    return {m.rstrip(".") for m in CITED.findall(text)}
+
+
+def test_cited_ids_pattern():
+    text = ("see ch2.dh.* and appA.t51.omega_max. Also (ch4.plant.tau_m_j_over_b), "
+            "notebooks/ch02_kinematics.ipynb, Fig. 6.2, ch6.fig6_7.velocity_error_continuous).")
+    assert _cited_ids(text) == {"ch2.dh.*", "appA.t51.omega_max", "ch4.plant.tau_m_j_over_b",
+                                "ch6.fig6_7.velocity_error_continuous"}
+
+
+def test_every_ledger_id_cited_in_data_exists():
+    ledger = claims.load_ledger()
+    for path in sorted((ROOT / "data").rglob("*")):
+        if path.suffix not in (".yaml", ".csv") or not path.is_file():
+            continue
+        for cid in _cited_ids(path.read_text(encoding="utf-8")):
+            if cid.endswith(".*"):
+                assert any(k.startswith(cid[:-1]) for k in ledger), f"{path.name}: no {cid}"
+            else:
+                assert cid in ledger, f"{path.name} cites unknown ledger id {cid!r}"
