@@ -396,6 +396,19 @@ def evidence_summary(ledger: dict[str, Claim] | None = None) -> str:
             f"more agree but are not evidence that the thesis holds ({', '.join(others)}).")
 
 
+def readme_counts(ledger: dict[str, Claim] | None = None) -> str:
+    """The counts as README.md states them (a test keeps the two equal)."""
+    ledger = load_ledger() if ledger is None else ledger
+    by_status, _ = counts(ledger)
+    held = len(holding(ledger))
+    return (f"The ledger holds {len(ledger)} claims: {by_status['reproduced']} reproduced, of which "
+            f"{held} from the thesis's own inputs (evidence `independent`, the only ones counted "
+            f"as evidence that the thesis holds) and {by_status['reproduced'] - held} that agree "
+            f"but restate an input, confirm a value fitted to them, describe this project's "
+            f"firmware or hold a simulation against a measurement; {by_status['deviates']} "
+            f"deviate and {by_status['not-reproducible']} are not reproducible.")
+
+
 def evidence_table(ledger: dict[str, Claim] | None = None) -> str:
     """The counts by evidence kind and status as a Markdown table, with what each kind means."""
     ledger = load_ledger() if ledger is None else ledger

@@ -275,3 +275,9 @@ def test_every_ledger_id_cited_in_data_exists():
                 assert any(k.startswith(cid[:-1]) for k in ledger), f"{path.name}: no {cid}"
             else:
                 assert cid in ledger, f"{path.name} cites unknown ledger id {cid!r}"
+
+
+def test_readme_states_the_ledger_counts():
+    readme = " ".join((ROOT / "README.md").read_text(encoding="utf-8").split())
+    expected = claims.readme_counts()
+    assert expected in readme, f"README.md should say: {expected}"
