@@ -383,3 +383,66 @@ def physically_consistent(inertia: ArrayLike) -> NDArray[np.bool_]:
     scale = np.abs(moments).max(axis=-1, keepdims=True)
     triangle = moments.sum(axis=-1, keepdims=True) - 2 * moments >= -1e-12 * scale
     return (moments.min(axis=-1) > 0) & np.all(triangle, axis=-1)
+
+
+#: Frames in which Table 2.2-2.3 might give a link's centre of mass and inertia (§2.8.1 does not
+#: say): the link's own MDH frame {i} (this model), the neighbouring frames {i-1} or {i+1} at the
+#: zero pose, or the standard-DH frame of link i (at the axis of joint i+1).
+COM_FRAMES = ("mdh", "previous", "next", "standard-dh")
+
+
+def with_com_frame(convention: str, links_to_move: Sequence[int] = (4, 5),
+                   links: LinkInertia | None = None, kin: MDHModel | None = None) -> LinkInertia:
+    """Tables 2.2-2.3 read in another frame convention for the links ``links_to_move``
+    (0-based), re-expressed in the MDH frames this model uses (Table 2.2, §2.8.1).
+
+    ``"previous"``/``"next"``: the table's vectors are taken in {i-1}/{i+1} with the arm at
+    the zero pose (for the last link, "next" is the tool frame of §2.2); ``"standard-dh"``:
+    in the standard-DH frame of link i, {i} moved by ``Trans_x(a_i) Rot_x(alpha_i)`` of the
+    next row of Table 2.1 (the tool frame for the last link).
+    """
+    if convention not in COM_FRAMES:
+        raise ValueError(f"convention {convention!r} is not one of {COM_FRAMES}")
+    links = links or mbot_inertia()
+    kin = kin or mbot()
+    if convention == "mdh":
+        return links
+    frames = _zero_pose_frames(kin)
+    com, inertia = links.com.copy(), links.inertia.copy()
+    for i in links_to_move:
+        if not 0 <= i < len(links.mass):
+            raise ValueError(f"link index {i} is not 0..{len(links.mass) - 1}")
+        own = frames[i + 1]                        # {i+1} in the 0-based frames list is link i
+        if convention == "previous":
+            table = frames[i]
+        elif convention == "next":
+            table = frames[i + 2]
+        else:
+            table = own @ (_std_dh_offset(kin, i + 1) if i + 1 < len(links.mass) else kin.tool)
+        relative = np.linalg.inv(own) @ table      # the table frame seen from the link's frame
+        rotation = relative[:3, :3]
+        com[i] = rotation @ links.com[i] + relative[:3, 3]
+        inertia[i] = rotation @ links.inertia[i] @ rotation.T
+    return LinkInertia(links.mass, com, inertia, links.gravity)
+
+
+def _zero_pose_frames(kin: MDHModel) -> list[Array]:
+    """{0}..{6} and the tool frame at q = 0, in the base frame."""
+    from .kinematics import link_frames
+
+    frames = list(link_frames(np.zeros(6), kin))
+    return frames + [frames[-1] @ kin.tool]
+
+
+def _std_dh_offset(kin: MDHModel, row: int) -> Array:
+    """``Trans_x(a) Rot_x(alpha)`` of MDH row ``row`` (0-based): the standard-DH frame of the
+    link before it, relative to that link's MDH frame."""
+    out = np.eye(4)
+    out[:3, :3] = rot_x(kin.alpha[row])
+    out[0, 3] = kin.a[row]
+    return out
+
+
+def reflected_rotor_inertia(motor_inertia: float, gear_ratio: float) -> float:
+    """A drive's rotor seen at its joint, ``K_r^2 J_m`` (the load side of Eq. (80), reversed)."""
+    return gear_ratio**2 * motor_inertia

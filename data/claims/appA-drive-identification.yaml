@@ -297,11 +297,13 @@ claims:
     abs: 0.01
   status: deviates
   evidence: independent
-  note: No measurement in the thesis gives 7.60 rad/s. Ours is the identified model at the 5 V drive supply
-    with the total Coulomb friction (9.05 rad/s; 9.65 without friction). Table A.4 reaches 7.12 rad/s
-    at 3.7 V. 7.60 rad/s needs 4.25 V at the motor on the model (3.98 V on Table A.4's own line), consistent
-    with a 0.75-1.0 V drop in the bipolar motor-driver IC of §5.3 - a plausible cause, not stated in the
-    thesis. Possibly read off the measured 5 V responses of Fig. 4.4.
+  note: 'No measurement in the thesis gives 7.60 rad/s, and the cause is unknown. Ours is the identified
+    model at the 5 V drive supply with the total Coulomb friction (9.05 rad/s). Tried: without friction
+    9.65; with R_a from the Table A.1 slope 8.99; with k_m from the A.3 slope 8.97; with the gear ratio
+    Table A.4 implies 9.79; Table A.4''s speed-voltage line at 5 V 9.67 rad/s. 7.60 rad/s needs 4.25 V
+    at the motor on the model (3.98 V on Table A.4''s line), i.e. 0.75-1.0 V lost before the motor; the
+    thesis names no driver IC and publishes no voltage at the motor under drive (Fig. 4.4''s measured
+    5 V responses are not published), so that loss cannot be tested.'
 - id: appA.t51.encoder_resolution
   source: Table 5.1
   quantity: max encoder resolution

@@ -29,10 +29,12 @@ claims:
   note: 'No pose gives 0.88 mN·m with Table 2.2: link 5 (11.72 g, centre 17.1 mm from the joint-5 axis)
     alone reaches 1.97 mN·m and links 5 and 6 together 1.69 mN·m; sweeps of q5 give 0 (others at zero),
     0.73 (ready pose) and 1.69 mN·m (q2 = 90 deg). The value does not depend on the reconstructed d5 (axis
-    5 passes through the wrist) nor on the products of inertia. Most likely cause: a different centre-of-mass
-    frame for links 5-6 in the thesis''s MATLAB model than the MDH link frame stated for Table 2.2, or
-    a plot over a restricted pose family that the text does not give; not resolvable from the published
-    data.'
+    5 passes through the wrist) nor on the products of inertia. Cause not found. Tried: the centres of
+    mass of links 5 and 6 read in the neighbouring link frames ({i-1} or {i+1} at the zero pose) and in
+    the standard-DH frames (dynamics.with_com_frame), each swept over 60,000 random poses, the Fig. 2.3
+    grid (q2, q5) and q5 at the ready pose: 1.81, 1.71 and 0.70 mN·m for every one of them (the MDH reading:
+    1.69, 1.69, 0.73). No frame convention brings the maximum near 0.88 mN·m; the only sweeps below it
+    hold the lever near vertical (the ready pose), which is not a maximum over the plotted range.'
 - id: ch2.inertia.m11_variation
   source: §2.8.4, Fig. 2.4
   quantity: variation (max - min) of M11 over q2, q3 in +-2pi/3 (other joints 0)
@@ -45,7 +47,9 @@ claims:
   evidence: independent
   note: Ours is 6.8 % above the printed value with d5 = 60 mm (it would match at d5 of about 55.6 mm);
     the variation grows with d5. The printed pair (variation, factor) is, however, inconsistent with Tables
-    2.2-2.3 as a whole (see ch2.inertia.m11_factor), so the gap is not taken as evidence about d5.
+    2.2-2.3 as a whole (see ch2.inertia.m11_factor), so the gap is not taken as evidence about d5. A constant
+    added to M11 (the reflected rotor of drive 1, tested at ch2.inertia.m11_factor) leaves the variation
+    unchanged, so it cannot explain the gap either; cause not found.
 - id: ch2.inertia.m11_factor
   source: §2.8.4, Fig. 2.4
   quantity: variation factor of M11 (max/min) over the same grid
@@ -59,10 +63,12 @@ claims:
   note: '''Variation factor'' read as max/min, as in the Robotics Toolbox book [16] the thesis follows.
     Our M11 falls to 4.6e4 g·mm² when the arm folds towards the joint-1 axis, giving a factor of about
     8. The printed factor 1.986 with the printed variation 3.12e5 implies M11 between 3.16e5 and 6.28e5
-    g·mm², a floor of about 3e5 g·mm² that no combination of the Table 2.2-2.3 links provides. Most likely
-    the thesis''s inertia model held a constant contribution absent from Tables 2.2-2.3 (e.g. drive rotors
-    or brackets on joint 1), or the plotted quantity was not M11 of this model; the data to decide are
-    not published.'
+    g·mm², a floor of about 3e5 g·mm² that no combination of the Table 2.2-2.3 links provides. Tested:
+    the rotor of drive 1 reflected through the gear ratio, K_r^2 J_m = 1.148e6 g·mm² with Table 5.1''s
+    J_m and K_r, gives a factor of 1.279 (variation unchanged); the printed factor needs a constant of
+    2.92e5 g·mm², a rotor of 6.4e-9 kg·m², a quarter of Table 5.1''s estimated 2.5e-8. Cause not found:
+    tried the as-printed products of inertia, the reflected rotor, and d5 (which moves the variation,
+    not the floor).'
 - id: ch2.inertia.conclusion_floor
   source: §7.2
   quantity: the conclusion's 'largest inertia variation' 3.1676e5 g mm^2, read as min(M11) = variation/(factor

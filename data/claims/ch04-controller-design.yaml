@@ -269,10 +269,15 @@ claims:
     abs: 0.01
   status: deviates
   evidence: independent
-  note: The text's '-4.67' contradicts Eq. (87)/(92), whose roots are -6.5625 and -7.2657e5, and the same
-    paragraph's pole-zero reading -6.5624. It would need J_t = 1.083e-7 kg*m^2 (M22 = 3.83e-3 kg*m^2),
-    e.g. an earlier inertia estimate (with the payload of §2.8.5?); most likely a remnant of an earlier
-    parameter set.
+  note: 'The text''s ''-4.67'' contradicts Eq. (87)/(92), whose roots are -6.5625 and -7.2657e5, and the
+    same paragraph''s pole-zero reading -6.5624. It would need J_t = 1.083e-7 kg*m^2 (M22 = 3.83e-3 kg*m^2).
+    Cause not found. Tried (Chapter 4 notebook): the 30 g payload of §2.8.5 at the wrist (mean M22 4.98e-4
+    kg*m^2; with the x10 slip of the printed M22 the pole is -3.79, not -4.67); the mean M22 without the
+    slip (-16.69), ten times the mean M11 (-7.37), ten times the largest M22 (at the zero pose, -4.97);
+    and 252 combinations of k_m (A.3 mean, Table 5.1, A.3 slope), R_a (multimeter, A.1 slope), viscous
+    friction (B_T, B_M, B_D), gear ratio (214.28, 198) and these loads. The nearest, -4.61 to -4.77, all
+    need the x10 zero-pose M22 with the A.1 slope resistance and differ in the friction and k_m they need:
+    no one consistent parameter set gives -4.67, and with 252 tries a near value is expected by chance.'
 - id: ch4.plant.tau_m
   source: Eq. (90), p. 36
   quantity: electromechanical time constant R_a J/k_m^2
@@ -650,9 +655,14 @@ claims:
     abs: 1
   status: deviates
   evidence: independent
-  note: The multirate hybrid loop settles (2 %) at 28.3 ms, 9 % later than printed; sampled at 3.2 ms
-    28.8 ms, with a 5 % band 20.9 ms. No discretization we tried gives 26 ms; the rise time and the continuous
-    34 ms agree, so most likely a reading of the plot (cf. the other settling times of §4.2).
+  note: 'The fully digital multirate hybrid loop (D1 at 800 us, D2 at 3.2 ms, continuous drive) settles
+    (2 %) at 28.3 ms, 9 % later than printed; D1 by Tustin or matched pole-zero 28.3 ms, D2 at 800 us
+    33.8 ms, seen at the 3.2 ms samples 28.8 ms, and it settles by 26.5 ms only in a 2.5 % band. Tested:
+    the continuous velocity loop C1 with only the position controller sampled (D2 at 3.2 ms) rises in
+    13.5 ms and settles in 26.1 ms, both printed values (14, 26 ms) to their digit, and it is the only
+    variant tried that gives both. §4.2.2 says only the lag compensator needed converting; the printed
+    Fig. 4.17 numbers are those of a loop in which the position controller alone is sampled. Ours stays
+    the fully digital loop that the firmware runs.'
 - id: ch4.digital.eq101
   source: Eq. (101)
   quantity: inner-loop difference equation
