@@ -83,7 +83,9 @@ claims:
   note: 'A consistency check on the thesis''s own numbers, not a computation from its inputs: with ''variation''
     = max - min and ''factor'' = max/min, the §2.8.4 pair gives min(M11) = 3.12e5/(1.986 - 1) = 3.1643e5
     g·mm², within 0.1 % of the conclusion''s 3.1676e5 (exact for an unrounded variation of 3.1233e5).
-    The conclusion''s ''largest inertia variation'' is therefore most likely the minimum M11, mislabelled.'
+    The conclusion''s ''largest inertia variation'' therefore equals, to 0.1 %, the floor that the §2.8.4
+    pair implies, not a variation; Tables 2.2-2.3 give a minimum M11 of 4.6e4 g·mm² (ch2.inertia.m11_factor),
+    so the floor itself is not reproduced.'
 - id: ch2.inertia.m22_mean
   source: §4.1.3
   quantity: mean link-2 inertia M22 over the first-octant workspace

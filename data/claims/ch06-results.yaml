@@ -61,8 +61,9 @@ claims:
   note: The digital loop (D1, D2 with ZOH) exceeds 0.02 rad/s for 0.4 % of the run, peaking at 0.029 rad/s
     at the first outer-loop sample (t = 3.2 ms, before the position loop updates its speed command) and
     briefly where the blends switch the acceleration; the continuous loop stays within 0.0053 rad/s (ch6.fig6_7.velocity_error_continuous).
-    The thesis's Simulink model may have been the continuous one, or had a different timing of the outer-loop
-    sample.
+    The continuous cascade meets the bound (ch6.fig6_7.velocity_error_continuous, 0.0053 rad/s), so the
+    printed bound fits a continuous model; the text does not say which model its Fig. 6.7 ran, so the
+    cause is not established.
 - id: ch6.fig6_7.position_error_continuous
   source: §6.4, Fig. 6.7
   quantity: max |position error|, same trajectory, continuous cascade (C1, C2)
@@ -99,8 +100,9 @@ claims:
   evidence: independent
   note: 'The conclusion''s ''velocity with an error of 0.0018'' is 16x below the simulated peak velocity
     error (0.029 rad/s digital, 0.0053 rad/s continuous) and contradicts §6.4''s ''less than 0.02 rad/s'',
-    which the simulation supports. Most likely a transcription slip: 0.0018 looks like §6.4''s position
-    bound 1.8e-4 with a misplaced decimal point.'
+    which the simulation supports. Cause not found: no simulated error is near 0.0018 (velocity 0.029
+    digital, 0.0053 continuous rad/s; position 1.2e-4 and 3.3e-5 rad); its digits are those of §6.4''s
+    position bound 1.8e-4 rad moved by one place.'
 - id: ch6.conclusion.position_error
   source: §7.2
   quantity: position tracking error of the simulated LSPB test (digital cascade), against the value the
@@ -113,10 +115,11 @@ claims:
     rel: 0.25
   status: deviates
   evidence: independent
-  note: The conclusion's 'position with an error of 0.018 [rads^-1]' is 145x the simulated peak position
-    error (1.2e-4 rad) and carries a velocity unit; §6.4's 'less than 1.8e-4 rad' is what the simulation
-    supports. Most likely the two values of §6.4 were swapped and their decimals shifted when the conclusion
-    was written.
+  note: 'The conclusion''s ''position with an error of 0.018 [rads^-1]'' is 145x the simulated peak position
+    error (1.2e-4 rad) and carries a velocity unit; §6.4''s ''less than 1.8e-4 rad'' is what the simulation
+    supports. Cause not found: no simulated error is near 0.018 in either unit (position 1.2e-4 rad digital,
+    3.3e-5 continuous; velocity 0.029 and 0.0053 rad/s); 0.018 has the digits of §6.4''s position bound
+    1.8e-4 rad.'
 - id: ch6.fig6_8.measured
   source: §6.4, Fig. 6.8
   quantity: the recorded position datasets M1..M6 of the joint actuator following the 1 deg -> 57 deg
@@ -171,8 +174,8 @@ claims:
     start pose (printed in the cell). Joint 5 cannot: its axis passes through the wrist point and the
     tool transform is a pure rotation (§2.2), so the position columns of the Jacobian for joints 5 and
     6 are zero at every pose (checked along the run). The thesis''s ''2 and 5'' would need a tool point
-    off the wrist, which Table 2.1 and §2.2 exclude; most likely a slip for joint 4 (both joints 2 and
-    4 move in the same vertical plane at the start pose).'
+    off the wrist, which Table 2.1 and §2.2 exclude. Cause of the printed ''5'' not found: it is not a
+    property of this arm in any configuration.'
 - id: ch6.fig6_6.degrees
   source: §6.4, p. 59
   quantity: end of the simulated test trajectory in degrees ('0[rad] to 0.5[rad] (0[Deg] to 30[deg])')

@@ -42,10 +42,10 @@ claims:
     term, the inverse registration) comes no closer than 2.1 mm; rounding of the inputs to 0.1 mm moves
     ours by hundredths of a mm. The printed point is 110.25 mm from the base, beyond a3 + d5 = 110 mm
     (d5 reconstructed); ours is 100.3 mm. The ''Measure'' row lies in the model frame (on the 40 mm ball,
-    1.1-2.3 mm from the set position), consistent with the robot having gone near our point. Most likely
-    the printed workspace value comes from another registration run or landmark set, or is mistyped; the
-    thesis gives no way to tell. Landmark residuals 1.48, 1.26, 1.70, 0.93 mm (FRE 1.38 mm), against the
-    0.3 mm requirement of §1.1.'
+    1.1-2.3 mm from the set position), consistent with the robot having gone near our point. Cause not
+    found: the search above rules out this registration of these landmarks; another run, another landmark
+    set or a typing slip cannot be told apart from the text. Landmark residuals 1.48, 1.26, 1.70, 0.93
+    mm (FRE 1.38 mm), against the 0.3 mm requirement of §1.1.'
 - id: ch6.table6_1.measure
   source: §6.5.3, Table 6.1
   quantity: 'distance of each of the four ''Measure'' points from the model set position [4, 6, 18.5]
