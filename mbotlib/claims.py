@@ -401,7 +401,8 @@ def readme_counts(ledger: dict[str, Claim] | None = None) -> str:
     ledger = load_ledger() if ledger is None else ledger
     by_status, _ = counts(ledger)
     held = len(holding(ledger))
-    return (f"The ledger holds {len(ledger)} claims: {by_status['reproduced']} reproduced, of which "
+    return (f"The ledger holds {len(ledger)} claims: {by_status['reproduced']} reproduced, "
+            f"of which "
             f"{held} from the thesis's own inputs (evidence `independent`, the only ones counted "
             f"as evidence that the thesis holds) and {by_status['reproduced'] - held} that agree "
             f"but restate an input, confirm a value fitted to them, describe this project's "

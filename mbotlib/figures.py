@@ -2,7 +2,8 @@
 
 Each entry: ``number`` and ``caption`` as in the List of Figures, ``status`` (one of
 :data:`STATUSES`), the ``notebook`` and figure ``name`` (the MyST name of the cell) that make
-it (``name`` may be a list when several cells make it), a ``reason`` (what differs from the thesis's figure, or why it cannot be made) and,
+it (``name`` may be a list when several cells make it), a ``reason`` (what differs from the
+thesis's figure, or why it cannot be made) and,
 optionally, the ``ledger`` id of the claim the figure carries.
 """
 

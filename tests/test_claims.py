@@ -244,7 +244,8 @@ def test_real_ledger_evidence():
                 "appA.t51.R_a": "input", "appC.commands.count": "companion",
                 "ch6.fig6_8.position_error": "simulation-vs-measurement"}
     assert {cid: ledger[cid].evidence for cid in expected} == expected
-    assert all(c.evidence == "companion" for cid, c in ledger.items() if cid.startswith("ch5.firmware"))
+    assert all(c.evidence == "companion"
+               for cid, c in ledger.items() if cid.startswith("ch5.firmware"))
     holding = claims.holding(ledger)
     assert holding and all(c.evidence == "independent" for c in holding)
 

@@ -40,7 +40,8 @@ def test_every_named_cell_exists_and_carries_the_thesis_number():
         if f.status == "not-reproducible":
             continue
         for name in f.names:
-            assert name in made.get(f.notebook, {}), f"Figure {f.number}: no cell {name} in {f.notebook}"
+            assert name in made.get(f.notebook, {}), (
+                f"Figure {f.number}: no cell {name} in {f.notebook}")
             caption = made[f.notebook][name]
             assert re.search(rf"Figures? (?:[\d.A]+ and )?{re.escape(f.number)}\b", caption), (
                 f"Figure {f.number}: the caption of {name} is {caption!r}")
@@ -51,14 +52,16 @@ def test_every_thesis_figure_in_a_notebook_is_listed():
     for notebook, names in _notebook_figures().items():
         for name, caption in names.items():
             if caption.startswith("Figure"):
-                assert (notebook, name) in listed, f"{notebook}: {name} ({caption}) not in the table"
+                assert (notebook, name) in listed, (
+                    f"{notebook}: {name} ({caption}) not in the table")
 
 
 def test_ledger_ids_exist_and_the_unreproducible_are_recorded():
     ledger = claims.load_ledger()
     table = {f.number: f for f in figures.load_figures()}
     for f in table.values():
-        assert not f.ledger or f.ledger in ledger, f"Figure {f.number}: unknown ledger id {f.ledger}"
+        assert not f.ledger or f.ledger in ledger, (
+            f"Figure {f.number}: unknown ledger id {f.ledger}")
     for number in ("5.2", "A.7.5", "1.1", "1.2", "1.3"):
         assert table[number].status == "not-reproducible" and table[number].reason
     for number in ("4.1", "4.2", "4.5", "4.6", "4.11"):
@@ -76,7 +79,8 @@ def test_malformed_figure_table(tmp_path, bad, message):
         (tmp_path / "f.yaml").write_text(good.replace(", name: f", ""))
         with pytest.raises(DataError, match="needs the notebook and figure name"):
             figures.load_figures(tmp_path / "f.yaml")
-        (tmp_path / "f.yaml").write_text(good.replace("status: redrawn", "status: not-reproducible"))
+        (tmp_path / "f.yaml").write_text(
+            good.replace("status: redrawn", "status: not-reproducible"))
         with pytest.raises(DataError, match="names no cell"):
             figures.load_figures(tmp_path / "f.yaml")
         (tmp_path / "f.yaml").write_text(good + good.split("\n", 1)[1])

@@ -31,7 +31,8 @@ def test_physically_consistent():
 def test_com_frame_conventions(convention):
     kin, links = kinematics.mbot(), dynamics.mbot_inertia()
     moved = dynamics.with_com_frame(convention, (4,), links, kin)
-    frames = list(kinematics.link_frames(np.zeros(6), kin)) + [kinematics.fkine(np.zeros(6), kin) @ kin.tool]
+    frames = list(kinematics.link_frames(np.zeros(6), kin))
+    frames.append(frames[-1] @ kin.tool)
     table = {"previous": frames[4], "next": frames[6],
              "standard-dh": frames[5] @ dynamics._std_dh_offset(kin, 5)}[convention]
     world_moved = frames[5] @ np.append(moved.com[4], 1.0)

@@ -138,12 +138,14 @@ def tf_text(sys: ct.TransferFunction, digits: int = 4, factored: bool = False) -
         gain = num[0] / den[0]
 
         def factors(roots: np.ndarray) -> str:
-            return " ".join(f"({variable} {'+' if r.real < 0 else '-'} {_number(abs(r.real), digits)})"
+            return " ".join(f"({variable} {'+' if r.real < 0 else '-'} "
+                            f"{_number(abs(r.real), digits)})"
                             for r in sorted(roots, key=lambda r: r.real))
 
         text = _number(gain, digits) + (" " + factors(zeros) if zeros.size else "")
         return text + (f" / {factors(poles)}" if poles.size else "")
-    num_text, den_text = _poly(num / den[0], variable, digits), _poly(den / den[0], variable, digits)
+    num_text = _poly(num / den[0], variable, digits)
+    den_text = _poly(den / den[0], variable, digits)
     if den_text == "1":
         return num_text
     return (f"({num_text})" if " " in num_text else num_text) + f" / ({den_text})"
@@ -158,7 +160,7 @@ def control_outline(ax: Axes | None = None, title: str = "") -> Axes:
         "motor": Block(9.6, 2, "geared DC motor\n(the plant)"),
         "sensor": Block(6.4, 0.3, "position sensor"),
     }
-    links = [("traj", "ctrl", "θ, θ̇, θ̈"), ("ctrl", "amp", "v_in"), ("amp", "motor", "v_a"),
+    links: list[Link] = [("traj", "ctrl", "θ, θ̇, θ̈"), ("ctrl", "amp", "v_in"), ("amp", "motor", "v_a"),
              ("motor", "sensor", "θ", [(9.6, 0.3)]), ("sensor", "ctrl", "θ measured", [(3.2, 0.3)])]
     return draw_blocks(blocks, links, ax, title)
 
@@ -180,7 +182,7 @@ def drive_model(drive: Drive, amplifier_gain: float = 1.0, ax: Axes | None = Non
         "int": Block(16.75, 2, "1 / s", width=1.0),
         "emf": Block(7.7, 0.2, f"k_m (back-EMF)\n{_number(p.k_m, 4)} V·s", width=2.6, height=0.9),
     }
-    links = [("amp", "sum_v", ""), ("sum_v", "elec", "v_a − v_b"), ("elec", "torque", "I_a"),
+    links: list[Link] = [("amp", "sum_v", ""), ("sum_v", "elec", "v_a − v_b"), ("elec", "torque", "I_a"),
              ("torque", "mech", "τ_m"), ("mech", "gear", "ω_m"), ("gear", "int", "ω"),
              ("mech", "emf", "", [(13.25, 2.0), (13.25, 0.2)]),
              ("emf", "sum_v", "−v_b", [(1.5, 0.2)])]
@@ -215,7 +217,7 @@ def dynamic_compensation(ax: Axes | None = None, title: str = "") -> Axes:
         "plant": Block(11.2, 2.2, "drive and link\n(Eq. (36), (84))", width=2.2),
         "rne": Block(7.6, 4.0, "inverse dynamics\n(recursive Newton–Euler)", width=3.2),
     }
-    links = [("traj", "sum_p", "θ_d"), ("sum_p", "pos", ""), ("pos", "sum_w", "ω_cmd"),
+    links: list[Link] = [("traj", "sum_p", "θ_d"), ("sum_p", "pos", ""), ("pos", "sum_w", "ω_cmd"),
              ("sum_w", "vel", ""), ("vel", "sum_t", ""), ("sum_t", "plant", ""),
              ("traj", "rne", "θ_d, θ̇_d, θ̈_d", [(0, 4.0)]),
              ("rne", "sum_t", "τ_ff", [(9.4, 4.0)]),
@@ -232,7 +234,7 @@ def velocity_loop(controller: ct.TransferFunction, plant: ct.TransferFunction,
         "ctrl": Block(4.0, 2, "C_1(s) =\n" + tf_text(controller, factored=True), width=3.4),
         "plant": Block(8.4, 2, "G_ω(s) =\n" + tf_text(plant), width=4.2),
     }
-    links = [("sum", "ctrl", ""), ("ctrl", "plant", "v_a"),
+    links: list[Link] = [("sum", "ctrl", ""), ("ctrl", "plant", "v_a"),
              ("plant", "sum", "−ω", [(11.0, 2.0), (11.0, 0.7), (1.2, 0.7)])]
     ax = draw_blocks(blocks, links, ax, title)
     _terminal(ax, (-0.4, 2), (0.95, 2), "ω_ref", "left")
@@ -251,7 +253,7 @@ def position_loop(controller: ct.TransferFunction, inner: ct.TransferFunction,
                        width=4.6, height=1.1),
         "int": Block(10.3, 2, "1 / s", width=1.0),
     }
-    links = [("sum", "ctrl", ""), ("ctrl", "inner", "ω_cmd"), ("inner", "int", "ω"),
+    links: list[Link] = [("sum", "ctrl", ""), ("ctrl", "inner", "ω_cmd"), ("inner", "int", "ω"),
              ("int", "sum", "−θ", [(11.4, 2.0), (11.4, 0.6), (1.2, 0.6)])]
     ax = draw_blocks(blocks, links, ax, title)
     _terminal(ax, (-0.4, 2), (0.95, 2), "θ_ref", "left")
