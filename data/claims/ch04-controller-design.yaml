@@ -797,3 +797,17 @@ claims:
   status: reproduced
   evidence: independent
   note: 19.2 ms / 6 = 3.2 ms, Eq. (60) and the rule of §4.1 (the firmware's own period is ch5.firmware.outer_period).
+- id: ch4.digital.bode_match
+  source: §4.2.2, Fig. 4.15
+  quantity: 'largest difference of the Bode magnitudes of D1 (ZOH, 800 us) and C1 up to the Nyquist frequency
+    (thesis implies 0: ''The figure shows identical shapes for the continuous time and the discrete controller'')'
+  unit: dB
+  kind: upper-bound
+  thesis: 0
+  ours: 0.191
+  tolerance:
+    abs: 0.5
+  status: reproduced
+  evidence: independent
+  note: The tolerance, 0.5 dB, is about what a Bode plot of the printed size shows; the phases differ
+    by at most 0.8 deg.
