@@ -12,6 +12,7 @@ claims:
   tolerance:
     rel: 0.01
   status: reproduced
+  evidence: reconstruction-input
   note: 'Depends on the reconstructed d5 = 60 mm (data/reconstructed.yaml); the tolerance of 1 % covers
     the spread of the d5 estimates (59-60 mm). Not independent evidence: d5 was reconstructed from this
     value (it gives d5 = 59.7 mm).'
@@ -24,13 +25,16 @@ claims:
   tolerance:
     rel: 0.02
   status: deviates
+  evidence: independent
   note: 'No pose gives 0.88 mN·m with Table 2.2: link 5 (11.72 g, centre 17.1 mm from the joint-5 axis)
     alone reaches 1.97 mN·m and links 5 and 6 together 1.69 mN·m; sweeps of q5 give 0 (others at zero),
     0.73 (ready pose) and 1.69 mN·m (q2 = 90 deg). The value does not depend on the reconstructed d5 (axis
-    5 passes through the wrist) nor on the products of inertia. Most likely cause: a different centre-of-mass
-    frame for links 5-6 in the thesis''s MATLAB model than the MDH link frame stated for Table 2.2, or
-    a plot over a restricted pose family that the text does not give; not resolvable from the published
-    data.'
+    5 passes through the wrist) nor on the products of inertia. Cause not found. Tried: the centres of
+    mass of links 5 and 6 read in the neighbouring link frames ({i-1} or {i+1} at the zero pose) and in
+    the standard-DH frames (dynamics.with_com_frame), each swept over 60,000 random poses, the Fig. 2.3
+    grid (q2, q5) and q5 at the ready pose: 1.81, 1.71 and 0.70 mN·m for every one of them (the MDH reading:
+    1.69, 1.69, 0.73). No frame convention brings the maximum near 0.88 mN·m; the only sweeps below it
+    hold the lever near vertical (the ready pose), which is not a maximum over the plotted range.'
 - id: ch2.inertia.m11_variation
   source: §2.8.4, Fig. 2.4
   quantity: variation (max - min) of M11 over q2, q3 in +-2pi/3 (other joints 0)
@@ -40,9 +44,12 @@ claims:
   tolerance:
     rel: 0.01
   status: deviates
+  evidence: independent
   note: Ours is 6.8 % above the printed value with d5 = 60 mm (it would match at d5 of about 55.6 mm);
     the variation grows with d5. The printed pair (variation, factor) is, however, inconsistent with Tables
-    2.2-2.3 as a whole (see ch2.inertia.m11_factor), so the gap is not taken as evidence about d5.
+    2.2-2.3 as a whole (see ch2.inertia.m11_factor), so the gap is not taken as evidence about d5. A constant
+    added to M11 (the reflected rotor of drive 1, tested at ch2.inertia.m11_factor) leaves the variation
+    unchanged, so it cannot explain the gap either; cause not found.
 - id: ch2.inertia.m11_factor
   source: §2.8.4, Fig. 2.4
   quantity: variation factor of M11 (max/min) over the same grid
@@ -52,13 +59,16 @@ claims:
   tolerance:
     rel: 0.01
   status: deviates
+  evidence: independent
   note: '''Variation factor'' read as max/min, as in the Robotics Toolbox book [16] the thesis follows.
     Our M11 falls to 4.6e4 g·mm² when the arm folds towards the joint-1 axis, giving a factor of about
     8. The printed factor 1.986 with the printed variation 3.12e5 implies M11 between 3.16e5 and 6.28e5
-    g·mm², a floor of about 3e5 g·mm² that no combination of the Table 2.2-2.3 links provides. Most likely
-    the thesis''s inertia model held a constant contribution absent from Tables 2.2-2.3 (e.g. drive rotors
-    or brackets on joint 1), or the plotted quantity was not M11 of this model; the data to decide are
-    not published.'
+    g·mm², a floor of about 3e5 g·mm² that no combination of the Table 2.2-2.3 links provides. Tested:
+    the rotor of drive 1 reflected through the gear ratio, K_r^2 J_m = 1.148e6 g·mm² with Table 5.1''s
+    J_m and K_r, gives a factor of 1.279 (variation unchanged); the printed factor needs a constant of
+    2.92e5 g·mm², a rotor of 6.4e-9 kg·m², a quarter of Table 5.1''s estimated 2.5e-8. Cause not found:
+    tried the as-printed products of inertia, the reflected rotor, and d5 (which moves the variation,
+    not the floor).'
 - id: ch2.inertia.conclusion_floor
   source: §7.2
   quantity: the conclusion's 'largest inertia variation' 3.1676e5 g mm^2, read as min(M11) = variation/(factor
@@ -69,10 +79,13 @@ claims:
   tolerance:
     rel: 0.002
   status: reproduced
+  evidence: input
   note: 'A consistency check on the thesis''s own numbers, not a computation from its inputs: with ''variation''
     = max - min and ''factor'' = max/min, the §2.8.4 pair gives min(M11) = 3.12e5/(1.986 - 1) = 3.1643e5
     g·mm², within 0.1 % of the conclusion''s 3.1676e5 (exact for an unrounded variation of 3.1233e5).
-    The conclusion''s ''largest inertia variation'' is therefore most likely the minimum M11, mislabelled.'
+    The conclusion''s ''largest inertia variation'' therefore equals, to 0.1 %, the floor that the §2.8.4
+    pair implies, not a variation; Tables 2.2-2.3 give a minimum M11 of 4.6e4 g·mm² (ch2.inertia.m11_factor),
+    so the floor itself is not reproduced.'
 - id: ch2.inertia.m22_mean
   source: §4.1.3
   quantity: mean link-2 inertia M22 over the first-octant workspace
@@ -82,6 +95,7 @@ claims:
   tolerance:
     rel: 0.02
   status: deviates
+  evidence: reconstruction-input
   note: 'Units slip: the mean of M22 over the first-octant workspace is 2.44e-4 kg·m² = 2.44e5 g·mm² (with
     d5 = 60 mm), and M22 never exceeds 3.6e-4 kg·m² anywhere in that workspace. The printed 2.3918e-3
     kg·m² is 2.3918e5 g·mm² converted with 1e-8 instead of 1e-9. The slip propagates into J_t and Eq.
@@ -95,6 +109,7 @@ claims:
   ours: theta0
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.traj.eq41
   source: Eq. (41)
@@ -105,6 +120,7 @@ claims:
   ours: thetad0
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.traj.eq42
   source: Eq. (42)
@@ -115,6 +131,7 @@ claims:
   ours: (-2*tf*thetad0 - tf*thetadf - 3*theta0 + 3*thetaf)/tf**2
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch2.traj.eq43
   source: Eq. (43)
@@ -125,7 +142,49 @@ claims:
   ours: (tf*thetad0 + tf*thetadf + 2*theta0 - 2*thetaf)/tf**3
   tolerance: {}
   status: deviates
+  evidence: independent
   note: 'Sign typo: solving the four boundary conditions gives a3 = -2 (thetaf - theta0)/tf^3 + (thetadf
     + thetad0)/tf^2 (Craig, Eq. 7.11). The printed -(thetadf - thetad0)/tf^2 agrees only when thetadf
     = -thetad0, e.g. rest-to-rest motion; with the printed a3 the end velocity comes out as -5 thetadf
     instead of thetadf.'
+- id: ch2.inertia.tensors_physical
+  source: Tables 2.2-2.3; Eq. (35)
+  quantity: 'each link''s inertia tensor about its centre of mass is positive definite and its principal
+    moments satisfy the triangle inequality, links 1-6 (thesis implies [1, 1, 1, 1, 1, 1]: ''found using
+    the manipulators CAD model'')'
+  unit: '-'
+  kind: number
+  thesis:
+  - 1
+  - 1
+  - 1
+  - 1
+  - 1
+  - 1
+  ours:
+  - 1.0
+  - 1.0
+  - 1.0
+  - 1.0
+  - 1.0
+  - 1.0
+  tolerance:
+    abs: 0
+  status: reproduced
+  evidence: independent
+  note: Eq. (35) sign convention for the products; the opposite reading (the table as the tensor) is physical
+    too (printed in the cell).
+- id: ch2.gravity.largest_joint
+  source: §2.8.3, p. 21
+  quantity: the joint with the largest gravity torque over 60,000 random poses with joints in +-2pi/3
+    ('The second link has the highest gravity torque')
+  unit: '-'
+  kind: number
+  thesis: 2
+  ours: 2.0
+  tolerance:
+    abs: 0
+  status: reproduced
+  evidence: independent
+  note: Depends on the reconstructed d5 = 60 mm (which was fitted to the size of the joint-2 torque, not
+    to which joint is largest).
