@@ -13,7 +13,7 @@ DEBIAN_PACKAGES := gcc-avr avr-libc arduino-core-avr simavr libsimavr-dev \
                    g++ make clang libclang-rt-14-dev python3-venv \
                    chromium fonts-noto-color-emoji
 
-.PHONY: book test debs venv clean ledger notebooks bench firmware
+.PHONY: book test debs venv clean ledger notebooks bench firmware pdf
 
 # The notebooks run in parallel into the execution cache (cleared when mbotlib/, data/ or the
 # environment change), then the build reads it; its kernels draw figures inline, not Agg.
@@ -21,6 +21,13 @@ book: venv
 	$(PY) tools/execute_book.py
 	MPLBACKEND=module://matplotlib_inline.backend_inline $(VENV)/bin/jupyter-book build . -W --keep-going
 	@echo "HTML written to _build/html/index.html"
+
+# The whole book as one PDF, offline: the single-page build printed by Debian's Chromium
+# (Jupyter Book's pdfhtml builder would download a browser).
+pdf: venv
+	$(PY) tools/execute_book.py
+	MPLBACKEND=module://matplotlib_inline.backend_inline $(VENV)/bin/jupyter-book build . --builder singlehtml -W --keep-going
+	$(PY) tools/print_pdf.py _build/singlehtml _build/pdf/mbot-book.pdf
 
 # Unit tests, every notebook under nbval, then the built book in headless Chromium.
 test: venv
