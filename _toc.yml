@@ -26,5 +26,6 @@ parts:
       - file: notebooks/appB_use_case
       - file: notebooks/appC_commands
       - file: notebooks/appD_scripts
+      - file: book/symbols
       - file: book/api
       - file: book/bibliography

@@ -61,8 +61,7 @@ def main(argv: list[str]) -> int:
             page.set_default_timeout(TIMEOUT_MS)
             page.route("**/*", local_only)
             page.goto(f"{origin}/{index.relative_to(site).as_posix()}", wait_until="load")
-            page.wait_for_function("() => !window.MathJax || !window.MathJax.startup"
-                                   " || window.MathJax.startup.promise.then(() => true)")
+            # evaluate() awaits the promise: every formula is typeset when it returns.
             page.evaluate("() => window.MathJax && MathJax.startup && MathJax.startup.promise")
             page.wait_for_function("() => [...document.images].every(i => i.complete)")
             page.emulate_media(media="print")
