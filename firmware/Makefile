@@ -6,9 +6,21 @@
 #   make sim        build/mbot_sim, the simavr harness (see README.md)
 #   make test       host unit tests (ASan/UBSan), the libFuzzer run, a harness smoke test
 #   make fuzz FUZZ_SECONDS=300   a longer fuzzing run
+#   make CONTROLLER=redesign ... the Chapter 8 controller instead of the thesis's D1/D2 (build/redesign)
 
 SHELL := /bin/bash
+# The joint controller (core/controller_gains.h): the thesis's D1/D2 (default, what Chapters 5-6
+# run), or the redesign of Chapter 8 (make CONTROLLER=redesign, in build/redesign).
+CONTROLLER ?= thesis
+ifeq ($(CONTROLLER),thesis)
 BUILD := build
+CONTROLLER_FLAGS := -DMBOT_CONTROLLER_THESIS
+else ifeq ($(CONTROLLER),redesign)
+BUILD := build/redesign
+CONTROLLER_FLAGS :=
+else
+$(error CONTROLLER must be redesign or thesis, got $(CONTROLLER))
+endif
 ARDUINO_DIR ?= /usr/share/arduino/hardware/arduino/avr
 CORE_DIR := $(ARDUINO_DIR)/cores/arduino
 VARIANT_DIR := $(ARDUINO_DIR)/variants/standard
@@ -26,7 +38,7 @@ FW_HEADERS := $(wildcard mbot/src/core/*.h mbot/src/hal/*.h)
 
 AVR_CC := avr-gcc
 AVR_CXX := avr-g++
-AVR_FLAGS := -mmcu=$(MCU) -DF_CPU=$(F_CPU) -DARDUINO=10807 -DARDUINO_AVR_UNO -DARDUINO_ARCH_AVR \
+AVR_FLAGS := -mmcu=$(MCU) -DF_CPU=$(F_CPU) -DARDUINO=10807 -DARDUINO_AVR_UNO -DARDUINO_ARCH_AVR $(CONTROLLER_FLAGS) \
              -Os -g -ffunction-sections -fdata-sections -Wall \
              -I$(CORE_DIR) -I$(VARIANT_DIR)
 # gcc-avr 5.4 lacks DECIMAL_DIG, which the Arduino core's WString.cpp uses.
@@ -45,10 +57,10 @@ TICK_OBJ := $(patsubst %,$(BUILD)/avr/%.cpp.o,$(TICK_SRC))
 $(TICK_OBJ): AVR_SPEED := -O2
 
 HOST_CXX := g++
-HOST_FLAGS := -std=c++14 -Wall -Wextra -Werror -O1 -g -fsanitize=address,undefined \
+HOST_FLAGS := $(CONTROLLER_FLAGS) -std=c++14 -Wall -Wextra -Werror -O1 -g -fsanitize=address,undefined \
               -fno-sanitize-recover=all -fno-omit-frame-pointer
 FUZZ_CXX := clang++
-FUZZ_FLAGS := -std=c++14 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+FUZZ_FLAGS := $(CONTROLLER_FLAGS) -std=c++14 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
 
 SIM_CFLAGS := -std=gnu11 -O2 -Wall -Wextra $(shell pkg-config --cflags simavr 2>/dev/null || echo -I/usr/include/simavr)
 SIM_LIBS := $(shell pkg-config --libs simavr 2>/dev/null || echo -lsimavr) -lutil -lm
@@ -83,7 +95,7 @@ $(BUILD)/avr/%.cpp.o: mbot/src/%.cpp $(FW_HEADERS)
 	@mkdir -p $(@D)
 	$(AVR_CXX) $(AVR_FLAGS) $(AVR_SPEED) $(AVR_CXXFLAGS) -Wextra -c $< -o $@
 
-$(BUILD)/avr/%.S.o: mbot/src/%.S
+$(BUILD)/avr/%.S.o: mbot/src/%.S $(FW_HEADERS)
 	@mkdir -p $(@D)
 	$(AVR_CC) $(AVR_FLAGS) -x assembler-with-cpp -c $< -o $@
 

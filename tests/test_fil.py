@@ -60,11 +60,14 @@ def test_firmware_constants_are_the_data_coefficients():
     coefficients our design computes from data/, rounded as printed."""
     c = fil.firmware_constants()
     designed = control.DifferenceEquation.from_tf(control.thesis_cascade(800e-6, 3.2e-3).velocity,
-                                                   digits=4)
-    assert c["kInnerGain"] == pytest.approx(designed.b[0])
-    assert c["kInnerZeroE4"] / 1e4 == pytest.approx(-designed.b[1] / designed.b[0])
-    assert c["kInnerPoleE4"] / 1e4 == pytest.approx(-designed.a[1])
-    assert c["kOuterGain"] == data.scalar("position_p_gain").value
+                                                  digits=4)
+    realized = control.DifferenceEquation.from_tf(fil.firmware_cascade().velocity)
+    # the fixed-point integers stand for the printed coefficients to their resolution
+    assert realized.b[0] == pytest.approx(designed.b[0], rel=1e-3)
+    assert -realized.b[1] / realized.b[0] == pytest.approx(-designed.b[1] / designed.b[0], abs=1e-5)
+    assert -realized.a[1] == pytest.approx(-designed.a[1], abs=1e-6)
+    position = float(np.squeeze(fil.firmware_cascade().position.num[0][0]))
+    assert position == pytest.approx(data.scalar("position_p_gain").value, rel=1e-4)
     assert c["kInnerPeriodUs"] * 1e-6 == data.scalar("sample_period_inner").si
     assert fil.outer_period() == pytest.approx(data.scalar("sample_period_outer").si)
     assert fil.firmware_velocity_filter() == control.VelocityFilter(0.5, 4)

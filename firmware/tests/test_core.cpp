@@ -333,34 +333,49 @@ TEST(velocity_estimate_converges_on_a_ramp_and_across_the_wrap) {
   CHECK_NEAR(estimate * kVelocityUnitRadS, steps * 256 * kVelocityUnitRadS, 4 * kVelocityUnitRadS);
   estimator.reset(0);
   estimate = estimator.update(8);
-  // first step: difference 8 counts = 2048 units, the low-pass halves it, the 4-sample average quarters it
-  CHECK_EQ(estimate, 256);
+  // first step: difference 8 counts = 2048 units, the low-pass (if any) halves it, the 4-sample
+  // average quarters it
+  CHECK_EQ(estimate, (2048 >> kVelocityLowPassShift) / 4);
   estimator.reset(0);
-  CHECK_EQ(estimator.update(1000), 2016);  // a jump beyond 63 counts per tick is clamped: 63 x 256 / 2 / 4
+  // a jump beyond 63 counts per tick is clamped: 63 x 256, then the filters
+  CHECK_EQ(estimator.update(1000), (63 * 256 >> kVelocityLowPassShift) / 4);
   CHECK_EQ(wrap_sub_counts(kSubCountsPerTurn / 2), -kSubCountsPerTurn / 2);
   CHECK_EQ(wrap_sub_counts(-kSubCountsPerTurn / 2 - 1), kSubCountsPerTurn / 2 - 1);
 }
 
-// Eq. (101) and (102) literally, in floating point and SI units: the reference for the fixed point.
+// Eq. (101) and (102) with the build's design values (coefficients.h), in floating point and SI
+// units: the reference for the fixed point.
 struct FloatCascade {
   double e1 = 0, u1 = 0;
   double inner(double e) {  // [rad/s] -> [V], clamped (anti-windup: the clamped u is remembered)
-    double u = 110 * (e - 0.9521 * e1) + 0.9952 * u1;
+    // d = e - z e[k-1], limited to the fixed point's +-16383/256 units (coefficients.h)
+    const double limit = kInnerDeltaLimitQ8 / 256.0 * kVelocityUnitRadS;
+    const double d = std::max(-limit, std::min(limit, e - kInnerZero * e1));
+    double u = kInnerGain * d + kInnerPole * u1;
     u = std::max(-5.0, std::min(5.0, u));
     e1 = e;
     u1 = u;
     return u;
   }
-  static double outer(double e) { return 112.26 * e; }  // [rad] -> [rad/s]
+  static double outer(double e) {  // [rad] -> [rad/s]
+#if MBOT_POSITION_ERROR_IN_COUNTS
+    const double count = 2 * M_PI / kSensorCounts;
+    e = std::floor(e / count + 0.5) * count;  // in whole counts (controller.h)
+#endif
+    return kOuterGain * e;
+  }
 };
 
 // The stated bound of the fixed-point Eq. (101) against the floating-point one, in DAC codes.
 constexpr double kInnerBoundCodes = 1.0;
 
 TEST(inner_loop_matches_equation_101) {
-  CHECK_EQ(kInnerZeroComplementQ16, 3139);
+#ifdef MBOT_CONTROLLER_THESIS
+  CHECK_EQ(kInnerZeroComplementQ16, 3139);  // Eq. (101)'s printed coefficients
   CHECK_EQ(kInnerPoleComplementQ23, 40265);
   CHECK_EQ(kInnerGainQ3, 675);
+  CHECK_NEAR(kInnerGain, 110.0, 0.1);
+#endif
   LagCompensator fixed;
   FloatCascade reference;
   std::srand(1);
@@ -368,8 +383,11 @@ TEST(inner_loop_matches_equation_101) {
   int saturated = 0, flagged = 0;
   for (int k = 0; k < 50000; ++k) {
     // velocity errors of a few units (the regime in which the output is not saturated), with
-    // occasional large steps and drifts
-    const int16_t e = static_cast<int16_t>((k % 500 == 0) ? (std::rand() % 20001 - 10000)
+    // occasional large steps held for 20 samples (long enough to saturate a PI controller whose
+    // change per sample is limited) and drifts
+    static int16_t large = 0;
+    if (k % 500 == 0) large = static_cast<int16_t>(std::rand() % 20001 - 10000);
+    const int16_t e = static_cast<int16_t>((k % 500 < 20) ? large
                                                           : (std::rand() % 9 - 4 + (k / 5000) % 3 - 1));
     const double volts = reference.inner(e * kVelocityUnitRadS);
     bool clamp = false;

@@ -27,7 +27,7 @@ from functools import cache
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .. import control
+from .. import control, redesign
 from . import protocol
 from .client import MBot
 from ..drive import Drive
@@ -57,23 +57,24 @@ def firmware_constants() -> dict[str, float]:
     return {name: float(value) for name, value in pattern.findall(COEFFICIENTS_H.read_text())}
 
 
-def firmware_cascade() -> control.Cascade:
-    """The firmware's controllers: Eq. (101) with the printed coefficients it uses (110, 0.9521,
-    0.9952) at 800 µs, Eq. (102) (112.26) at 3.2 ms."""
-    c = firmware_constants()
-    inner, outer = c["kInnerPeriodUs"] * 1e-6, c["kInnerPeriodUs"] * c["kOuterDivider"] * 1e-6
-    gain, zero, pole = c["kInnerGain"], c["kInnerZeroE4"] / 1e4, c["kInnerPoleE4"] / 1e4
-    velocity = control.DifferenceEquation((gain, -gain * zero), (1.0, -pole), inner).tf()
-    position = control.DifferenceEquation((c["kOuterGain"],), (1.0,), outer).tf()
-    return control.Cascade(velocity, position)
+def _design(controller: str) -> "redesign.Design":
+    designs = {"thesis": redesign.thesis_design, "redesign": redesign.design}
+    if controller not in designs:
+        raise ValueError(f"controller must be one of {tuple(designs)}, got {controller!r}")
+    return designs[controller]()
 
 
-def firmware_velocity_filter() -> control.VelocityFilter:
-    """The firmware's §5.4 filter: low-pass ``1 / 2^kVelocityLowPassShift``, mean of
-    ``2^kVelocityAverageShift`` samples."""
-    c = firmware_constants()
-    return control.VelocityFilter(low_pass=2.0 ** -c["kVelocityLowPassShift"],
-                                  average=int(2 ** c["kVelocityAverageShift"]))
+def firmware_cascade(controller: str = "thesis") -> control.Cascade:
+    """The controllers the firmware's build runs: the design its generated gains come from
+    (``controller_gains.h``, checked against the design by ``tests/test_redesign.py``); for the
+    thesis's build Eq. (101) with the printed coefficients (110, 0.9521, 0.9952) at 800 µs and
+    Eq. (102) (112.26) at 3.2 ms."""
+    return _design(controller).cascade()
+
+
+def firmware_velocity_filter(controller: str = "thesis") -> control.VelocityFilter:
+    """The firmware's §5.4 filter of that build (thesis: low-pass 1/2, mean of 4 samples)."""
+    return _design(controller).filter
 
 
 def sensor_resolution() -> float:
@@ -295,3 +296,37 @@ def replay_plant(drive: Drive, fil: FilResponse, step: float = PLANT_STEP) -> Ar
             n += 1
         out[i] = stepper.theta
     return out
+
+
+# --- settling after a step of all six joints (Chapter 8) ----------------------------------
+
+@dataclass(frozen=True)
+class StepSettling:
+    """A ``G3`` step of all six joints on the firmware in the loop, from the plant's angles in the
+    harness trace, per joint in sensor counts: the final error against the target, the
+    peak-to-peak over the last ``window`` seconds (a limit cycle if above 2), and the overshoot
+    past the target."""
+
+    final_error: Array
+    peak_to_peak: Array
+    overshoot: Array
+
+
+def step_settling(start_deg: ArrayLike, target_deg: ArrayLike, duration: float = 4.0,
+                  window: float = 1.0, controller: str = "thesis") -> StepSettling:
+    """Run the step from ``start_deg`` to ``target_deg`` (six angles each) for ``duration``
+    simulated seconds with the ``controller`` build and measure it (:class:`StepSettling`)."""
+    from . import sim
+
+    start, target = np.asarray(start_deg, dtype=float), np.asarray(target_deg, dtype=float)
+    if start.shape != (6,) or target.shape != (6,):
+        raise ValueError("start_deg and target_deg are six joint angles each")
+    run = sim.run_script([protocol.all_joints_command(target) + "\n"], pose=start, trace=True,
+                         quiet_ms=duration * 1e3, controller=controller)
+    assert run.trace is not None
+    count = sensor_resolution()
+    error = (run.trace.theta - np.radians(target)) / count
+    last = run.trace.tick_time >= run.trace.tick_time[-1] - window
+    direction = np.sign(target - start)
+    overshoot = np.maximum(0.0, (error * direction).max(axis=0))
+    return StepSettling(error[-1], np.ptp(error[last], axis=0), overshoot)

@@ -63,23 +63,36 @@ def _sources() -> list[Path]:
     return [p for pattern in patterns for p in FIRMWARE_DIR.glob(pattern)]
 
 
-def build_firmware() -> Path:
-    """Build the ELF and the harness unless they are newer than every source; returns the ELF.
+#: The joint controllers the firmware builds with (``make CONTROLLER=...``): the thesis's D1/D2
+#: (the default build) and the redesign of Chapter 8 (:mod:`mbotlib.redesign`).
+CONTROLLERS = ("thesis", "redesign")
+
+
+def build_firmware(controller: str = "thesis") -> Path:
+    """Build the ELF (with ``controller``'s gains) and the harness unless they are newer than
+    every source; returns the ELF.
 
     A file lock makes concurrent callers (pytest-xdist workers, notebooks) build once.
     """
-    BUILD_DIR.mkdir(exist_ok=True)
+    if controller not in CONTROLLERS:
+        raise ValueError(f"controller must be one of {CONTROLLERS}, got {controller!r}")
+    build = BUILD_DIR if controller == "thesis" else BUILD_DIR / controller
+    build.mkdir(parents=True, exist_ok=True)
+    elf = build / ELF.name
     with open(BUILD_DIR / ".build.lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
-        outputs = (ELF, HARNESS, SIZE_FILE)
+        outputs = (elf, HARNESS, SIZE_FILE)
         newest = max(p.stat().st_mtime for p in _sources())
         if all(p.exists() and p.stat().st_mtime >= newest for p in outputs):
-            return ELF
+            return elf
         result = subprocess.run(["make", "-C", str(FIRMWARE_DIR), "all", "sim"],
                                 capture_output=True, text=True)
+        if result.returncode == 0 and controller != "thesis":
+            result = subprocess.run(["make", "-C", str(FIRMWARE_DIR), f"CONTROLLER={controller}",
+                                     "all"], capture_output=True, text=True)
         if result.returncode != 0:
             raise SimulatorError(f"building the firmware failed:\n{result.stdout}\n{result.stderr}")
-    return ELF
+    return elf
 
 
 def firmware_size() -> dict[str, int]:
@@ -341,14 +354,16 @@ def run_script(commands: Iterable[str], plant: str = "drive",
                sensor_faults: Iterable[tuple] = (),
                eeprom: str | os.PathLike[str] | None = None, quiet_ms: float = 20.0,
                drives: Sequence[Drive] | None = None, trace: bool = False,
-               max_ms: float | None = None, timeout: float = 120.0) -> ScriptRun:
+               max_ms: float | None = None, timeout: float = 120.0,
+               controller: str = "thesis") -> ScriptRun:
     """Run commands through the harness's stdin/stdout mode; deterministic, cycle exact.
 
     Each command is sent after the reply to the previous one (or ``quiet_ms`` of simulated
     silence, for input that gets no reply: a real-time byte followed by a newline, ``"!\n"``,
-    is sent alone and is followed by ``quiet_ms`` of simulated time).
+    is sent alone and is followed by ``quiet_ms`` of simulated time).  ``controller`` picks the
+    firmware build (:data:`CONTROLLERS`).
     """
-    elf = build_firmware()
+    elf = build_firmware(controller)
     with tempfile.TemporaryDirectory(prefix="mbot-script-") as scratch:
         report = Path(scratch) / "report.json"
         plant_file = write_plant_file(Path(scratch) / "plant.txt", drives) if plant == "drive" \

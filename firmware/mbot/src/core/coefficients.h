@@ -3,27 +3,31 @@
 #pragma once
 #include <stdint.h>
 
+#include "controller_gains.h"
+
 namespace mbot {
 
-// Inner (velocity) loop, Eq. (101): u[k] = 110 (e[k] - 0.9521 e[k-1]) + 0.9952 u[k-1],
-// the ZOH discretisation D1 of the lag compensator C1 = 110 (s+60)/(s+6), Eq. (96), (99).
-// e: joint velocity error [rad/s], u: armature voltage command [V].
-constexpr double kInnerGain = 110.0;
-constexpr int32_t kInnerZeroE4 = 9521;  // 0.9521, as printed (4 decimals)
-constexpr int32_t kInnerPoleE4 = 9952;  // 0.9952
+// The joint controller's gains come from the design (mbotlib.redesign), generated into
+// controller_gains.h with their fixed-point scaling: by default the redesign for the corrected
+// plant (Chapter 8: a PI velocity loop on the unfiltered 4-sample mean, a proportional position
+// loop); built with MBOT_CONTROLLER_THESIS (make CONTROLLER=thesis), the thesis's D1/D2 of
+// Eq. (101)-(102), u[k] = 110 (e[k] - 0.9521 e[k-1]) + 0.9952 u[k-1] and u[k] = 112.26 e[k].
+// Velocity loop: e = joint velocity error [rad/s] -> u = armature voltage command [V]; position
+// loop: e = joint position error [rad] -> u = velocity reference [rad/s].
 constexpr uint32_t kInnerPeriodUs = 800;  // T_sv, Eq. (52)
-
-// Outer (position) loop, Eq. (102): u[k] = 112.26 e[k], Eq. (98), (100).
-// e: joint position error [rad], u: velocity reference of the inner loop [rad/s].
-constexpr double kOuterGain = 112.26;
-constexpr uint8_t kOuterDivider = 4;  // 4 x 800 us = 3.2 ms, Eq. (100)
+constexpr uint8_t kOuterDivider = 4;      // 4 x 800 us = 3.2 ms, Eq. (100)
 
 constexpr double kInnerPeriodS = kInnerPeriodUs * 1e-6;
 
 // Velocity estimate, §5.4: first difference, then a first-order low-pass filter, then a
-// moving average. The thesis gives neither filter's constants; these are ours.
-constexpr uint8_t kVelocityLowPassShift = 1;   // y += (x - y) / 2^1 per 800 us sample (alpha 0.5)
-constexpr uint8_t kVelocityAverageShift = 2;   // mean of 2^2 samples (3.2 ms)
+// moving average. The thesis gives neither filter's constants; the design chooses them:
+// y += (x - y) / 2^kVelocityLowPassShift per 800 us sample (shift 0: no low-pass), then the mean
+// of 2^kVelocityAverageShift samples (1 or 4; the layout of joint_step.S holds 4).
+constexpr uint8_t kVelocityLowPassShift = MBOT_VELOCITY_LOW_PASS_SHIFT;
+constexpr uint8_t kVelocityAverageShift = MBOT_VELOCITY_AVERAGE_SHIFT;
+constexpr uint8_t kVelocityWindowSlots = 4;  // the layout of joint_step.S
+static_assert(kVelocityLowPassShift <= 1 && (kVelocityAverageShift == 0 || kVelocityAverageShift == 2),
+              "joint_step.S's estimate");
 constexpr uint8_t kVelocityAverageLength = 1u << kVelocityAverageShift;
 
 // Drive: 5 V supply (§5.3); the command is bipolar through the motor driver.
@@ -67,26 +71,34 @@ constexpr int32_t kDriveLimit = int32_t(kDacMidScale) * kDriveFraction - 128;  /
 //   d[k] = e[k] - z e[k-1] = (e[k] - e[k-1]) + (1 - z) e[k-1]      [velocity units, Q8]
 //   u[k] = G d[k] + u[k-1] - (1 - p) u[k-1]                          [Q11 codes]
 // with (1 - z) in Q16 (then >> 8), G in Q3 codes per unit (x d in Q8 = Q11), and (1 - p) in
-// Q23 applied to u[k-1] / 128 (an int16), then >> 16.
-constexpr int32_t kInnerGainQ3 = int32_t(kInnerGain * kVelocityUnitRadS * kDacCodesPerVolt * 8 + 0.5);
-constexpr int32_t kInnerZeroComplementQ16 = ((10000 - kInnerZeroE4) * 65536L + 5000) / 10000;
-constexpr int32_t kInnerPoleComplementQ23 = ((10000 - kInnerPoleE4) * 8388608L + 5000) / 10000;
-// Pinned, so that the AVR (where double is float) and the host tests use the same integers.
-static_assert(kInnerGainQ3 == 675 && kInnerZeroComplementQ16 == 3139 &&
-              kInnerPoleComplementQ23 == 40265, "inner-loop constants");
-// Beyond |d| = 64 units the command saturates whatever u[k-1] is (G x 64 units = 2.6 x full
-// scale), so clamping d there is exact and keeps d (Q8) an int16.
+// Q23 applied to u[k-1] / 128 (an int16), then >> 16.  (p = 1, a PI controller: (1 - p) = 0.)
+// The integers are generated from the design (controller_gains.h), rounded to nearest.
+constexpr int32_t kInnerGainQ3 = MBOT_INNER_GAIN_Q3;
+constexpr int32_t kInnerZeroComplementQ16 = MBOT_INNER_ZERO_COMPLEMENT_Q16;
+constexpr int32_t kInnerPoleComplementQ23 = MBOT_INNER_POLE_COMPLEMENT_Q23;
+// The design values they stand for (the floating-point reference of the host tests).
+constexpr double kInnerGain = kInnerGainQ3 / (kVelocityUnitRadS * kDacCodesPerVolt * 8);
+constexpr double kInnerZero = 1.0 - kInnerZeroComplementQ16 / 65536.0;
+constexpr double kInnerPole = 1.0 - kInnerPoleComplementQ23 / 8388608.0;
+static_assert(kInnerGainQ3 > 0 && kInnerGainQ3 < 32768 && kInnerZeroComplementQ16 >= 0 &&
+              kInnerZeroComplementQ16 < 65536 && kInnerPoleComplementQ23 >= 0 &&
+              kInnerPoleComplementQ23 < 65536, "16-bit multiplier operands");
+// d is clamped to +-64 units (an int16 in Q8).  With the thesis's G this never changes the output
+// (G x 64 units = 2.6 x full scale); with a smaller G it bounds the command's change per sample
+// to G x 64 units (the redesign: 1 V per 800 us, so that a large step reaches the supply in 4 ms
+// against the drive's 60 ms time constant), and small signals stay linear.
 constexpr int32_t kInnerDeltaLimitQ8 = 64 * 256 - 1;
-static_assert(kInnerGainQ3 * kInnerDeltaLimitQ8 >= 2 * kDriveLimit,
-              "the clamp of d must not change the output");
 //
-// Outer loop, Eq. (102) in velocity units: 112.26 rad/s per rad x T_sv per tick, applied to
-// (position error / 8) in Q16.  Errors beyond kPositionErrorLimit (11.25 deg) would ask for
-// more than 22 rad/s and are clamped there (the drive saturates at 7.6 rad/s long before).
-constexpr int32_t kOuterGainQ16 = int32_t(kOuterGain * kInnerPeriodS * 8 * 65536 + 0.5);
+// Outer loop, Eq. (102) in velocity units: K_p rad/s per rad x T_sv per tick, applied to
+// (position error / 8) in Q16.  Errors beyond kPositionErrorLimit (11.25 deg) are clamped there
+// (they ask for more than the drive's 7.6 rad/s with either design).
+constexpr int32_t kOuterGainQ16 = MBOT_OUTER_GAIN_Q16;
+constexpr double kOuterGain = kOuterGainQ16 / (kInnerPeriodS * 8 * 65536);
 constexpr int32_t kPositionErrorLimit = (1L << 17) - 1;
-static_assert(kOuterGainQ16 == 47085, "outer-loop constant");
+static_assert(kOuterGainQ16 > 0 && kOuterGainQ16 < 65536, "16-bit multiplier operand");
 constexpr int32_t kOuterLimit = (kOuterGainQ16 * ((kPositionErrorLimit + 4) >> 3) + 32768) >> 16;
+static_assert(kOuterLimit * kVelocityUnitRadS > 7.6,
+              "the clamped position error still asks for more than the drive's top speed");
 static_assert(kOuterLimit + kFeedforwardLimit < 16384 &&
               kOuterLimit + kFeedforwardLimit + kVelocityLimit <= 32767,
               "velocity reference and velocity error fit int16 without saturation");

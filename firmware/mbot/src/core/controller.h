@@ -8,7 +8,8 @@
 
 namespace mbot {
 
-// Eq. (101): the inner velocity loop, u[k] = 110 (e[k] - 0.9521 e[k-1]) + 0.9952 u[k-1].
+// The inner velocity loop, u[k] = K (e[k] - z e[k-1]) + p u[k-1]: Eq. (101) with the thesis's
+// D1 (K = 110, z = 0.9521, p = 0.9952), or the redesign's PI controller (p = 1), coefficients.h.
 // The output is clamped to the 5 V drive supply and the clamped value is what is remembered as
 // u[k-1] (anti-windup: the thesis does not discuss saturation; the printed recursion winds up
 // and limit-cycles at the supply, see the Chapter 4 notebook).  mbotlib.control.simulate_cascade
@@ -21,8 +22,8 @@ struct LagCompensator {
   }
   // velocity error [units] -> drive command [Q11 DAC codes], |u| <= kDriveLimit; sets
   // `saturated` when the command is clamped.
-  // Right shifts of negative values are arithmetic (floor) in GCC and Clang.  The pole at
-  // 0.9952 integrates any one-sided error ~200-fold, so each scaling rounds to nearest, and the
+  // Right shifts of negative values are arithmetic (floor) in GCC and Clang.  A pole at or
+  // near 1 integrates any one-sided error (0.9952: ~200-fold; 1: without bound), so each scaling rounds to nearest, and the
   // one that is coarse against its input, (1 - z) e[k-1] in Q8, carries its remainder to the
   // next tick (error feedback: the truncations sum to less than one LSB over any run).
   int32_t update(int16_t e, bool& saturated) {
@@ -54,11 +55,16 @@ struct LagCompensator {
   uint8_t carry_ = 0;   // the remainder of (1 - z) e[k-1] below Q8
 };
 
-// Eq. (102): the outer position loop, u[k] = 112.26 e[k]:
+// The outer position loop, u[k] = K_p e[k] (Eq. (102): K_p = 112.26; the redesign's K_p):
 // position error [sub-counts] -> velocity reference [units].
 inline int16_t position_control(int32_t error) {
   if (error > kPositionErrorLimit) error = kPositionErrorLimit;
   if (error < -kPositionErrorLimit) error = -kPositionErrorLimit;
+#if MBOT_POSITION_ERROR_IN_COUNTS
+  // The redesign: the error in whole sensor counts (rounded, half up), so that it is exactly 0
+  // at the count nearest the target and the loop rests there (a finer error is not measurable).
+  error = ((error + kSubCountsPerCount / 2) >> 8) * kSubCountsPerCount;
+#endif
   return static_cast<int16_t>((multiply(int16_t((error + 4) >> 3), kOuterGainQ16) + 32768) >> 16);
 }
 

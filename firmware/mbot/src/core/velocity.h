@@ -35,10 +35,11 @@ struct VelocityEstimator {
     if (moved > kVelocityCountsLimit) moved = kVelocityCountsLimit;
     if (moved < -kVelocityCountsLimit) moved = -kVelocityCountsLimit;
     const int16_t difference = static_cast<int16_t>(moved * 256);  // x kSubCountsPerCount
+    // (shift 0: y = x; the rounding term (2^shift) / 2 is then 0)
     low_pass_ = static_cast<int16_t>(
-        low_pass_ + ((difference - low_pass_ + (1 << (kVelocityLowPassShift - 1))) >> kVelocityLowPassShift));
+        low_pass_ + ((difference - low_pass_ + ((1 << kVelocityLowPassShift) >> 1)) >> kVelocityLowPassShift));
     const int16_t quarter =
-        static_cast<int16_t>((low_pass_ + (1 << (kVelocityAverageShift - 1))) >> kVelocityAverageShift);
+        static_cast<int16_t>((low_pass_ + ((1 << kVelocityAverageShift) >> 1)) >> kVelocityAverageShift);
     sum_ = static_cast<int16_t>(sum_ + quarter - window_[next_]);
     window_[next_] = quarter;
     next_ = static_cast<uint8_t>((next_ + 1) & (kVelocityAverageLength - 1));
@@ -48,7 +49,7 @@ struct VelocityEstimator {
   // The state (public: joint_step.S reads it at the offsets asserted in inner_step.h).
   uint16_t previous_ = 0;
   int16_t low_pass_ = 0;
-  int16_t window_[kVelocityAverageLength] = {};  // y / 4
+  int16_t window_[kVelocityWindowSlots] = {};    // y / 2^kVelocityAverageShift
   int16_t sum_ = 0;                              // of window_
   uint8_t next_ = 0;
 };

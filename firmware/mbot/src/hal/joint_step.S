@@ -13,6 +13,8 @@
 
 #include <avr/io.h>
 
+#include "../core/controller_gains.h"
+
 #define DAC_SELECT 2  /* PB2, board.h */
 #define PREVIOUS 0
 #define LOW_PASS 2
@@ -130,6 +132,7 @@ joint_body:
   sbrc  r21, 7
   ldi   r20, 0xC1               ; -63
 2:
+.if MBOT_VELOCITY_LOW_PASS_SHIFT == 1
   ldd   r24, Z+LOW_PASS         ; y += (256 x moved - y + 1) >> 1
   ldd   r25, Z+LOW_PASS+1
   ldi   r18, 1                  ; (the + 1 rounds the halving)
@@ -140,14 +143,24 @@ joint_body:
   ror   r18
   add   r18, r24
   adc   r19, r25
+.elseif MBOT_VELOCITY_LOW_PASS_SHIFT == 0
+  clr   r18                     ; y = 256 x moved (no low-pass)
+  mov   r19, r20
+.else
+  .error "joint_step.S implements a low-pass shift of 0 or 1"
+.endif
   std   Z+LOW_PASS, r18
   std   Z+LOW_PASS+1, r19
+.if MBOT_VELOCITY_AVERAGE_SHIFT == 2
   subi  r18, 0xFE               ; (y + 2) / 4, rounded
   sbci  r19, 0xFF
   asr   r19
   ror   r18
   asr   r19
   ror   r18
+.elseif MBOT_VELOCITY_AVERAGE_SHIFT != 0
+  .error "joint_step.S implements a mean of 1 or 4 samples"
+.endif
   ldd   r20, Z+NEXT             ; X = &window[next]
   mov   r26, r20
   lsl   r26
@@ -160,7 +173,7 @@ joint_body:
   st    X, r19                  ; ... replaced by the newest
   st    -X, r18
   inc   r20
-  andi  r20, 3
+  andi  r20, (1 << MBOT_VELOCITY_AVERAGE_SHIFT) - 1
   std   Z+NEXT, r20
   ldd   r20, Z+SUM              ; v = sum += newest - oldest
   ldd   r21, Z+SUM+1
@@ -240,6 +253,13 @@ joint_body:
   ldi   r20, 0xFE
   ldi   r21, 0xFF
 13:
+.if MBOT_POSITION_ERROR_IN_COUNTS
+  subi  r18, 0x80               ; the error in whole counts: (error + 128) with the low byte cleared
+  sbci  r19, 0xFF
+  sbci  r20, 0xFF
+  sbci  r21, 0xFF
+  clr   r18
+.endif
   subi  r18, 0xFC               ; (error + 4) >> 3 = r19:r18
   sbci  r19, 0xFF
   sbci  r20, 0xFF
@@ -256,8 +276,8 @@ joint_body:
   ror   r20
   ror   r19
   ror   r18
-  ldi   r20, 0xED               ; 112.26 x T_sv x 8 in Q16 = 47085
-  ldi   r21, 0xB7
+  ldi   r20, lo8(MBOT_OUTER_GAIN_Q16)   ; K_p x T_sv x 8 in Q16
+  ldi   r21, hi8(MBOT_OUTER_GAIN_Q16)
   MULSU16 r24, r25, r26, r27, r18, r19, r20, r21
   subi  r25, 0x80               ; + 32768, >> 16: r27:r26
   sbci  r26, 0xFF
@@ -281,8 +301,8 @@ joint_body:
   ldd   r19, Z+ERROR+1
   std   Z+ERROR, r28
   std   Z+ERROR+1, r29
-  ldi   r26, 0x43               ; (1 - z) in Q16 = 3139
-  ldi   r27, 0x0C
+  ldi   r26, lo8(MBOT_INNER_ZERO_COMPLEMENT_Q16)   ; (1 - z) in Q16
+  ldi   r27, hi8(MBOT_INNER_ZERO_COMPLEMENT_Q16)
   MULSU16 r22, r23, r24, r25, r18, r19, r26, r27   ; r25:r24:r23:r22 = e[k-1] x 3139
   ldd   r26, Z+CARRY            ; + the carried remainder, then >> 8: m = r25:r24:r23
   add   r22, r26
@@ -326,8 +346,8 @@ joint_body:
   ldi   r23, 0x01
   ldi   r20, 0xC0
 4:
-  ldi   r26, 0xA3               ; G in Q3 = 675
-  ldi   r27, 0x02
+  ldi   r26, lo8(MBOT_INNER_GAIN_Q3)   ; G in Q3
+  ldi   r27, hi8(MBOT_INNER_GAIN_Q3)
   MULSU16 r18, r19, r24, r25, r23, r20, r26, r27   ; r25:r24:r19:r18 = G d
   ldd   r20, Z+OUTPUT           ; u[k-1]
   ldd   r21, Z+OUTPUT+1
@@ -346,8 +366,8 @@ joint_body:
   rol   r22
   mov   r26, r21                ; scaled = r27:r26
   mov   r27, r22
-  ldi   r20, 0x49               ; 40265
-  ldi   r21, 0x9D
+  ldi   r20, lo8(MBOT_INNER_POLE_COMPLEMENT_Q23)   ; (1 - p) in Q23
+  ldi   r21, hi8(MBOT_INNER_POLE_COMPLEMENT_Q23)
   MULSU16 r22, r23, r28, r29, r26, r27, r20, r21   ; r29:r28:r23:r22 = scaled x 40265
   subi  r23, 0x80               ; + 32768, then >> 16: q = r29:r28
   sbci  r28, 0xFF

@@ -1,0 +1,330 @@
+"""A joint controller for the corrected plant (beyond the thesis): the velocity and position loops
+designed again with python-control on the sampled drive, and their fixed-point coefficients for
+the firmware.
+
+The plant of the design is what the firmware's loop really contains, which Chapter 4 left out:
+
+* the identified drive (Appendix A, Table 5.1) with each joint's inertia ``M_jj(q)`` of Eq. (36)
+  over the whole first-octant workspace (:func:`joint_inertia_range`), ``M_22`` as corrected;
+* the zero-order hold and the computation delay from the sampling instant to the DAC update
+  (:func:`sampled_drive`, exact: the modified z-transform of the held voltage);
+* the velocity estimate the firmware computes from the 14-bit angle (§5.4's first difference
+  and filters, :class:`mbotlib.control.VelocityFilter`), and the sensor's quantization, which
+  sets how large a voltage step one count of estimated speed makes (:func:`count_kick`);
+* the 5 V supply, which the firmware's anti-windup clamps, checked in simulation.
+
+The design (:func:`design`): a PI velocity controller ``D_1(z) = K (z - z_0) / (z - 1)``
+whose zero cancels the drive's mechanical pole, after an estimate without the low-pass stage
+(its one-sample lag costs the phase the §4.1.1 overshoot needs); a proportional position
+controller ``D_2 = K_p`` at 3.2 ms.  :func:`requirements_table` sets the achieved figures
+beside §4.1.1 (Eq. (53)-(63)); :func:`margins` gives gain, phase and delay margins.
+
+:func:`fixed_point` maps a design to the firmware's integer constants (the Q formats of
+``firmware/mbot/src/core/coefficients.h``); :func:`write_firmware_header` writes them, for the
+new design and for the thesis's D1/D2, into ``controller_gains.h``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import control as ct
+import numpy as np
+from numpy.typing import NDArray
+from scipy.linalg import expm
+
+from . import control
+from .data import scalar
+from .drive import Drive, DriveParameters, identified_parameters
+from .dynamics import mass_matrix
+from .kinematics import mbot
+
+Array = NDArray[np.float64]
+
+FIRMWARE_CORE = Path(__file__).resolve().parents[1] / "firmware" / "mbot" / "src" / "core"
+GAINS_HEADER = FIRMWARE_CORE / "controller_gains.h"
+#: Worst-case sampling-to-DAC delay of the design [s]: the control tick's 200 µs budget (the
+#: last joint's DAC word goes out at the end of the tick).
+COMPUTE_DELAY = 200e-6
+SENSOR_BITS = 14
+#: The firmware's units (coefficients.h): 2^22 sub-counts per turn, Q11 DAC codes, 5 V.
+SUB_COUNTS_PER_TURN = 2**22
+DAC_MID_SCALE = 2048
+
+
+def sample_periods() -> tuple[float, float]:
+    """The velocity and position loop periods ``T_sv``, ``T_sp`` [s] (Eq. (52), (100))."""
+    return scalar("sample_period_inner").si, scalar("sample_period_outer").si
+
+
+def joint_inertia_range(joint: int, points_per_axis: int = 8) -> tuple[float, float]:
+    """Minimum and maximum of ``M_jj(q)`` (Eq. (36)) over the first-octant workspace [kg m²], on
+    the midpoint grid of :func:`mbotlib.dynamics.mean_joint_inertia` (``M_jj`` depends only on
+    the joints beyond ``j``)."""
+    if not 1 <= joint <= 6:
+        raise ValueError(f"joint must be 1 to 6, got {joint!r}")
+    kin = mbot()
+    lower, upper = np.asarray(kin.lower, dtype=float), np.asarray(kin.upper, dtype=float)
+    fractions = (np.arange(points_per_axis) + 0.5) / points_per_axis
+    axes = [lower[i] + fractions * (upper[i] - lower[i]) if i >= joint else lower[i:i + 1]
+            for i in range(6)]
+    grid = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 6)
+    diagonal = mass_matrix(grid, kin)[:, joint - 1, joint - 1]
+    return float(diagonal.min()), float(diagonal.max())
+
+
+def sampled_drive(drive: Drive, period: float, delay: float = COMPUTE_DELAY) -> ct.StateSpace:
+    """The drive (Eq. (84) without ``L_a``, whose 1.4 µs pole is far beyond the sampling) seen
+    by the controller: the voltage computed at sample ``k`` is applied ``delay`` after it and held
+    until ``delay`` after sample ``k + 1``; outputs the output-shaft angle and speed at the
+    samples.  Exact (zero-order hold with a fractional delay); states ``[ω_m, θ, u[k-1]]``."""
+    if not 0 <= delay < period:
+        raise ValueError(f"the delay must be in [0, period), got {delay}")
+    sys = drive.without_inductance().state_space()
+    a, b = sys.A, sys.B[:, :1]
+    n = a.shape[0]
+
+    def hold(t: float) -> tuple[Array, Array]:
+        block = np.zeros((n + 1, n + 1))
+        block[:n, :n], block[:n, n:] = a, b
+        phi = expm(block * t)
+        return phi[:n, :n], phi[:n, n:]
+
+    ad, _ = hold(period)
+    late, gamma_now = hold(period - delay)
+    _, gamma_early = hold(delay)
+    big_a = np.block([[ad, late @ gamma_early], [np.zeros((1, n + 1))]])
+    big_b = np.vstack([gamma_now, [[1.0]]])
+    big_c = np.hstack([sys.C[:2, :], np.zeros((2, 1))])
+    return ct.ss(big_a, big_b, big_c, np.zeros((2, 1)), period,
+                 inputs=["v_a"], outputs=["theta", "omega"])
+
+
+@dataclass(frozen=True)
+class Design:
+    """A cascade for the firmware: ``D_1 = K (z - z_0)/(z - p_0)`` on the velocity estimate
+    ``filter``, ``D_2 = K_p`` (with ``p_0 = 1`` a PI controller)."""
+
+    name: str
+    gain: float            # K [V per rad/s]
+    zero: float            # z_0
+    pole: float            # p_0
+    position_gain: float   # K_p [1/s]
+    filter: control.VelocityFilter
+    error_in_counts: bool = False  # the position error rounded to whole sensor counts
+
+    def cascade(self) -> control.Cascade:
+        inner, outer = sample_periods()
+        velocity = self.gain * ct.tf([1.0, -self.zero], [1.0, -self.pole], inner)
+        return control.Cascade(velocity, ct.tf([self.position_gain], [1.0], outer))
+
+
+def thesis_design() -> Design:
+    """The thesis's D1/D2 (Eq. (99)-(102)) with the printed coefficients, as the firmware ran it
+    with its filter (low-pass 1/2, mean of 4)."""
+    equation = control.DifferenceEquation.from_tf(control.thesis_cascade(*sample_periods())
+                                                  .velocity, digits=4)
+    gain = equation.b[0]
+    return Design("thesis", gain, -equation.b[1] / gain, -equation.a[1],
+                  scalar("position_p_gain").si, control.VelocityFilter(0.5, 4))
+
+
+def drive_for(load_inertia: float, params: DriveParameters | None = None) -> Drive:
+    return Drive(identified_parameters() if params is None else params, load_inertia)
+
+
+def velocity_open_loop(design: Design, drive: Drive, delay: float = COMPUTE_DELAY
+                       ) -> ct.TransferFunction:
+    """``D_1(z) F(z) G_θ(z)``: the velocity loop broken at the voltage (F the estimate)."""
+    period = sample_periods()[0]
+    plant = sampled_drive(drive, period, delay)
+    angle = ct.ss2tf(plant[0, 0])
+    return ct.minreal(design.cascade().velocity * design.filter.tf(period) * angle, verbose=False)
+
+
+def velocity_closed_loop(design: Design, drive: Drive, delay: float = COMPUTE_DELAY
+                         ) -> ct.StateSpace:
+    """Speed reference to the true output-shaft angle and speed at the velocity samples."""
+    period = sample_periods()[0]
+    plant = sampled_drive(drive, period, delay)
+    controller = ct.ss(design.cascade().velocity)
+    estimate = ct.ss(design.filter.tf(period))
+    plant_io = ct.ss(plant.A, plant.B, plant.C, plant.D, period, inputs=["v"],
+                     outputs=["theta", "omega"], name="plant")
+    est = ct.ss(estimate.A, estimate.B, estimate.C, estimate.D, period, inputs=["theta"],
+                outputs=["omega_hat"], name="estimate")
+    ctrl = ct.ss(controller.A, controller.B, controller.C, controller.D, period, inputs=["e"],
+                 outputs=["v"], name="controller")
+    error = ct.summing_junction(["r", "-omega_hat"], "e", dt=period)
+    return ct.interconnect([plant_io, est, ctrl, error], inputs=["r"],
+                           outputs=["theta", "omega"])
+
+
+def position_closed_loop(design: Design, drive: Drive, delay: float = COMPUTE_DELAY
+                         ) -> ct.StateSpace:
+    """The cascade, position reference to angle, at the position samples: the velocity loop
+    lifted to the 3.2 ms period (its reference held over four velocity samples) around ``K_p``."""
+    inner, outer = sample_periods()
+    ratio = round(outer / inner)
+    loop = velocity_closed_loop(design, drive, delay)
+    a, b, c = loop.A, loop.B, loop.C[:1, :]
+    lifted_a = np.linalg.matrix_power(a, ratio)
+    lifted_b = sum(np.linalg.matrix_power(a, i) for i in range(ratio)) @ b
+    lifted = ct.ss(lifted_a, lifted_b, c, np.zeros((1, 1)), outer)
+    return ct.feedback(design.position_gain * lifted, 1)
+
+
+def position_open_loop(design: Design, drive: Drive, delay: float = COMPUTE_DELAY) -> ct.StateSpace:
+    """``K_p`` times the lifted velocity loop: the position loop broken at the speed command."""
+    inner, outer = sample_periods()
+    ratio = round(outer / inner)
+    loop = velocity_closed_loop(design, drive, delay)
+    a, b, c = loop.A, loop.B, loop.C[:1, :]
+    lifted = ct.ss(np.linalg.matrix_power(a, ratio),
+                   sum(np.linalg.matrix_power(a, i) for i in range(ratio)) @ b, c,
+                   np.zeros((1, 1)), outer)
+    return design.position_gain * lifted
+
+
+@dataclass(frozen=True)
+class Margins:
+    gain_db: float
+    phase_deg: float
+    crossover: float       # gain crossover [rad/s]
+    delay_ms: float        # the extra delay that the loop tolerates [ms]
+
+
+def margins(open_loop: ct.LTI) -> Margins:
+    """Gain, phase and delay margins of a discrete open loop (``control.stability_margins``)."""
+    gm, pm, _, _, wgc, _ = ct.stability_margins(open_loop, method="frd")
+    return Margins(20 * math.log10(gm) if math.isfinite(gm) else math.inf, float(pm), float(wgc),
+                   math.radians(pm) / wgc * 1e3)
+
+
+def count_kick(design: Design) -> float:
+    """The voltage step that one sensor count of movement in one sample makes through the
+    estimate and ``K`` [V]: the largest contribution of quantization to the command."""
+    period = sample_periods()[0]
+    count = 2 * math.pi / 2**SENSOR_BITS
+    return design.gain * count / period * design.filter.low_pass / design.filter.average
+
+
+def design(position_gain: float = 100.0, gain: float = 8.0) -> Design:
+    """The redesigned cascade: ``D_1`` a PI controller whose zero is the mechanical pole of the
+    drive at its mean joint-2 inertia (``z_0 = exp(-T_sv / τ_m)``), gain ``K``; the estimate the
+    plain first difference averaged over four samples; ``D_2 = K_p``.  The defaults are the
+    values the Chapter 8 notebook shows meet §4.1.1 over every joint's inertia range."""
+    from .dynamics import mean_joint_inertia
+
+    inner, _ = sample_periods()
+    tau = drive_for(mean_joint_inertia(2)).without_inductance().tau_m()
+    return Design("redesign", gain, math.exp(-inner / tau), 1.0, position_gain,
+                  control.VelocityFilter(1.0, 4), error_in_counts=True)
+
+
+# --- fixed point ------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class FixedPoint:
+    """The integer constants of the firmware's Eq. (101)-(102) step (coefficients.h formats)."""
+
+    inner_gain_q3: int            # K in Q3 DAC codes per speed unit
+    zero_complement_q16: int      # (1 - z_0) in Q16
+    pole_complement_q23: int      # (1 - p_0) in Q23
+    outer_gain_q16: int           # K_p T_sv 8 in Q16
+    low_pass_shift: int           # the estimate's y += (x - y) / 2^shift
+    average_shift: int            # the mean of 2^shift samples
+
+    def realized(self) -> tuple[float, float, float, float]:
+        """``(K, z_0, p_0, K_p)`` that the integers stand for."""
+        inner, _ = sample_periods()
+        unit = _velocity_unit()
+        codes_per_volt = DAC_MID_SCALE / _supply()
+        return (self.inner_gain_q3 / (8 * unit * codes_per_volt),
+                1 - self.zero_complement_q16 / 65536, 1 - self.pole_complement_q23 / 2**23,
+                self.outer_gain_q16 / (inner * 8 * 65536))
+
+
+def _supply() -> float:
+    return scalar("drive_supply_voltage").si
+
+
+def _velocity_unit() -> float:
+    """One speed unit of the firmware: a sub-count per velocity sample [rad/s]."""
+    return 2 * math.pi / SUB_COUNTS_PER_TURN / sample_periods()[0]
+
+
+def fixed_point(design: Design) -> FixedPoint:
+    """Round a design to the firmware's integers (to nearest, as coefficients.h documents)."""
+    inner, _ = sample_periods()
+    low_pass_shift = round(-math.log2(design.filter.low_pass))
+    average_shift = round(math.log2(design.filter.average))
+    if 2.0 ** -low_pass_shift != design.filter.low_pass or 2**average_shift != design.filter.average:
+        raise ValueError("the firmware's filter constants are powers of two")
+    if low_pass_shift not in (0, 1) or average_shift not in (0, 2):
+        raise ValueError("the firmware's estimate has a low-pass shift of 0 or 1 and a mean of "
+                         "1 or 4 samples")
+    values = FixedPoint(
+        round(design.gain * _velocity_unit() * DAC_MID_SCALE / _supply() * 8),
+        round((1 - design.zero) * 65536), round((1 - design.pole) * 2**23),
+        round(design.position_gain * inner * 8 * 65536), low_pass_shift, average_shift)
+    if not (0 < values.inner_gain_q3 < 2**15 and 0 <= values.zero_complement_q16 < 2**16
+            and 0 <= values.pole_complement_q23 < 2**16 and 0 < values.outer_gain_q16 < 2**16):
+        raise ValueError(f"the design {design.name} does not fit the firmware's formats: {values}")
+    return values
+
+
+def firmware_header(designs: tuple[Design, Design] | None = None) -> str:
+    """The text of ``controller_gains.h``: the redesign by default, the thesis's D1/D2 when the
+    firmware is built with ``MBOT_CONTROLLER_THESIS`` (``make CONTROLLER=thesis``).  Plain
+    ``#define`` integers, so that the assembly joint step uses the same numbers."""
+    new, thesis = designs if designs is not None else (design(), thesis_design())
+    lines = ["// Generated by mbotlib.redesign.write_firmware_header from the controller design; do",
+             "// not edit (python -m mbotlib.redesign rewrites it; tests/test_redesign.py fails when",
+             "// it and the design disagree).",
+             "#pragma once", ""]
+    for guard, d in (("#if defined(MBOT_CONTROLLER_THESIS)", thesis), ("#else", new)):
+        fp = fixed_point(d)
+        lines += [guard,
+                  f"// {d.name}: D1 = {d.gain!r} (z - {d.zero!r}) / (z - {d.pole!r}) [V per rad/s], "
+                  f"D2 = {d.position_gain!r} [1/s]",
+                  f"#define MBOT_CONTROLLER_NAME \"{d.name}\"",
+                  f"#define MBOT_INNER_GAIN_Q3 {fp.inner_gain_q3}",
+                  f"#define MBOT_INNER_ZERO_COMPLEMENT_Q16 {fp.zero_complement_q16}",
+                  f"#define MBOT_INNER_POLE_COMPLEMENT_Q23 {fp.pole_complement_q23}",
+                  f"#define MBOT_OUTER_GAIN_Q16 {fp.outer_gain_q16}",
+                  f"#define MBOT_VELOCITY_LOW_PASS_SHIFT {fp.low_pass_shift}",
+                  f"#define MBOT_VELOCITY_AVERAGE_SHIFT {fp.average_shift}",
+                  f"#define MBOT_POSITION_ERROR_IN_COUNTS {int(d.error_in_counts)}"]
+    lines += ["#endif", ""]
+    return "\n".join(lines)
+
+
+def read_firmware_header(path: Path = GAINS_HEADER) -> dict[str, FixedPoint]:
+    """The integers of ``controller_gains.h`` by controller name (``thesis``, ``redesign``)."""
+    import re
+
+    out: dict[str, FixedPoint] = {}
+    for block in re.split(r"^#(?:if defined\(MBOT_CONTROLLER_THESIS\)|else)$", path.read_text(),
+                          flags=re.M)[1:]:
+        values = dict(re.findall(r"^#define MBOT_(\w+) (\S+)$", block, flags=re.M))
+        name = values.pop("CONTROLLER_NAME").strip('"')
+        out[name] = FixedPoint(
+            int(values["INNER_GAIN_Q3"]), int(values["INNER_ZERO_COMPLEMENT_Q16"]),
+            int(values["INNER_POLE_COMPLEMENT_Q23"]), int(values["OUTER_GAIN_Q16"]),
+            int(values["VELOCITY_LOW_PASS_SHIFT"]), int(values["VELOCITY_AVERAGE_SHIFT"]))
+    if set(out) != {"thesis", "redesign"}:
+        raise ValueError(f"{path}: expected the thesis and redesign blocks, got {sorted(out)}")
+    return out
+
+
+def write_firmware_header(path: Path = GAINS_HEADER) -> Path:
+    """Write :func:`firmware_header` to the firmware source."""
+    path.write_text(firmware_header())
+    return path
+
+
+if __name__ == "__main__":
+    print(write_firmware_header())
