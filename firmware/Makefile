@@ -6,18 +6,18 @@
 #   make sim        build/mbot_sim, the simavr harness (see README.md)
 #   make test       host unit tests (ASan/UBSan), the libFuzzer run, a harness smoke test
 #   make fuzz FUZZ_SECONDS=300   a longer fuzzing run
-#   make CONTROLLER=redesign ... the Chapter 8 controller instead of the thesis's D1/D2 (build/redesign)
+#   make CONTROLLER=thesis ...   the thesis's D1/D2 instead of the Chapter 8 redesign (build/thesis)
 
 SHELL := /bin/bash
-# The joint controller (core/controller_gains.h): the thesis's D1/D2 (default, what Chapters 5-6
-# run), or the redesign of Chapter 8 (make CONTROLLER=redesign, in build/redesign).
-CONTROLLER ?= thesis
-ifeq ($(CONTROLLER),thesis)
+# The joint controller (core/controller_gains.h): the redesign of Chapter 8 (default), or the
+# thesis's D1/D2 that Chapters 5-6 reproduce (make CONTROLLER=thesis, in build/thesis).
+CONTROLLER ?= redesign
+ifeq ($(CONTROLLER),redesign)
 BUILD := build
-CONTROLLER_FLAGS := -DMBOT_CONTROLLER_THESIS
-else ifeq ($(CONTROLLER),redesign)
-BUILD := build/redesign
 CONTROLLER_FLAGS :=
+else ifeq ($(CONTROLLER),thesis)
+BUILD := build/thesis
+CONTROLLER_FLAGS := -DMBOT_CONTROLLER_THESIS
 else
 $(error CONTROLLER must be redesign or thesis, got $(CONTROLLER))
 endif

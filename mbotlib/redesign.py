@@ -211,7 +211,7 @@ def count_kick(design: Design) -> float:
     return design.gain * count / period * design.filter.low_pass / design.filter.average
 
 
-def design(position_gain: float = 100.0, gain: float = 8.0) -> Design:
+def design(position_gain: float = 100.0, gain: float = 11.0, average: int = 1) -> Design:
     """The redesigned cascade: ``D_1`` a PI controller whose zero is the mechanical pole of the
     drive at its mean joint-2 inertia (``z_0 = exp(-T_sv / τ_m)``), gain ``K``; the estimate the
     plain first difference averaged over four samples; ``D_2 = K_p``.  The defaults are the
@@ -221,7 +221,7 @@ def design(position_gain: float = 100.0, gain: float = 8.0) -> Design:
     inner, _ = sample_periods()
     tau = drive_for(mean_joint_inertia(2)).without_inductance().tau_m()
     return Design("redesign", gain, math.exp(-inner / tau), 1.0, position_gain,
-                  control.VelocityFilter(1.0, 4), error_in_counts=True)
+                  control.VelocityFilter(1.0, average), error_in_counts=True)
 
 
 # --- fixed point ------------------------------------------------------------------------
@@ -230,7 +230,8 @@ def design(position_gain: float = 100.0, gain: float = 8.0) -> Design:
 class FixedPoint:
     """The integer constants of the firmware's Eq. (101)-(102) step (coefficients.h formats)."""
 
-    inner_gain_q3: int            # K in Q3 DAC codes per speed unit
+    inner_gain_fixed: int         # K in Q(3 + s) DAC codes per speed unit
+    delta_shift: int              # s: the velocity-error increment d in Q(8 - s)
     zero_complement_q16: int      # (1 - z_0) in Q16
     pole_complement_q23: int      # (1 - p_0) in Q23
     outer_gain_q16: int           # K_p T_sv 8 in Q16
@@ -242,7 +243,7 @@ class FixedPoint:
         inner, _ = sample_periods()
         unit = _velocity_unit()
         codes_per_volt = DAC_MID_SCALE / _supply()
-        return (self.inner_gain_q3 / (8 * unit * codes_per_volt),
+        return (self.inner_gain_fixed / (8 * 2**self.delta_shift * unit * codes_per_volt),
                 1 - self.zero_complement_q16 / 65536, 1 - self.pole_complement_q23 / 2**23,
                 self.outer_gain_q16 / (inner * 8 * 65536))
 
@@ -263,16 +264,23 @@ def fixed_point(design: Design) -> FixedPoint:
     average_shift = round(math.log2(design.filter.average))
     if 2.0 ** -low_pass_shift != design.filter.low_pass or 2**average_shift != design.filter.average:
         raise ValueError("the firmware's filter constants are powers of two")
-    if low_pass_shift not in (0, 1) or average_shift not in (0, 2):
+    if low_pass_shift not in (0, 1) or average_shift not in (0, 1, 2):
         raise ValueError("the firmware's estimate has a low-pass shift of 0 or 1 and a mean of "
-                         "1 or 4 samples")
+                         "1, 2 or 4 samples")
+    gain_q3 = design.gain * _velocity_unit() * DAC_MID_SCALE / _supply() * 8
+    # d's range must reach twice the drive's span through G (coefficients.h): Q8 (64 units) when
+    # the gain is high enough, else Q4 (2048 units)
+    delta_shift = 0 if gain_q3 * 64 * 256 >= 2 * DAC_MID_SCALE * 2048 else 4
     values = FixedPoint(
-        round(design.gain * _velocity_unit() * DAC_MID_SCALE / _supply() * 8),
+        round(gain_q3 * 2**delta_shift), delta_shift,
         round((1 - design.zero) * 65536), round((1 - design.pole) * 2**23),
         round(design.position_gain * inner * 8 * 65536), low_pass_shift, average_shift)
-    if not (0 < values.inner_gain_q3 < 2**15 and 0 <= values.zero_complement_q16 < 2**16
+    if not (0 < values.inner_gain_fixed < 2**16 and 0 <= values.zero_complement_q16 < 2**16
             and 0 <= values.pole_complement_q23 < 2**16 and 0 < values.outer_gain_q16 < 2**16):
         raise ValueError(f"the design {design.name} does not fit the firmware's formats: {values}")
+    drive_limit = DAC_MID_SCALE * 2048 - 128  # Q11 codes (coefficients.h)
+    if values.inner_gain_fixed * (32767 if delta_shift else 16383) < 2 * drive_limit:
+        raise ValueError(f"the design {design.name}'s gain is too low for the increment's range")
     return values
 
 
@@ -291,7 +299,8 @@ def firmware_header(designs: tuple[Design, Design] | None = None) -> str:
                   f"// {d.name}: D1 = {d.gain!r} (z - {d.zero!r}) / (z - {d.pole!r}) [V per rad/s], "
                   f"D2 = {d.position_gain!r} [1/s]",
                   f"#define MBOT_CONTROLLER_NAME \"{d.name}\"",
-                  f"#define MBOT_INNER_GAIN_Q3 {fp.inner_gain_q3}",
+                  f"#define MBOT_INNER_GAIN_FIXED {fp.inner_gain_fixed}",
+                  f"#define MBOT_INNER_DELTA_SHIFT {fp.delta_shift}",
                   f"#define MBOT_INNER_ZERO_COMPLEMENT_Q16 {fp.zero_complement_q16}",
                   f"#define MBOT_INNER_POLE_COMPLEMENT_Q23 {fp.pole_complement_q23}",
                   f"#define MBOT_OUTER_GAIN_Q16 {fp.outer_gain_q16}",
@@ -312,7 +321,8 @@ def read_firmware_header(path: Path = GAINS_HEADER) -> dict[str, FixedPoint]:
         values = dict(re.findall(r"^#define MBOT_(\w+) (\S+)$", block, flags=re.M))
         name = values.pop("CONTROLLER_NAME").strip('"')
         out[name] = FixedPoint(
-            int(values["INNER_GAIN_Q3"]), int(values["INNER_ZERO_COMPLEMENT_Q16"]),
+            int(values["INNER_GAIN_FIXED"]), int(values["INNER_DELTA_SHIFT"]),
+            int(values["INNER_ZERO_COMPLEMENT_Q16"]),
             int(values["INNER_POLE_COMPLEMENT_Q23"]), int(values["OUTER_GAIN_Q16"]),
             int(values["VELOCITY_LOW_PASS_SHIFT"]), int(values["VELOCITY_AVERAGE_SHIFT"]))
     if set(out) != {"thesis", "redesign"}:

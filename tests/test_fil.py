@@ -24,11 +24,12 @@ def _stream_script(t_knots, knots_deg, joint=1):
 def _fil_and_python(t_knots, knots_deg, settle_ms=300.0):
     pose = [knots_deg[0], 0, 0, 0, 0, 0]
     run = sim.run_script(_stream_script(t_knots, knots_deg), pose=pose, trace=True,
-                         quiet_ms=settle_ms)
+                         quiet_ms=settle_ms, controller="thesis")
     response = fil.fil_response(run.trace, 1)
     reference = fil.stream_reference(response.start_counts, knots_deg, t_knots)
     python = fil.firmware_loop(sim.harness_drives()[0], reference, response.theta0,
-                               response.compute_delay, duration=response.time[-1])
+                               response.compute_delay, duration=response.time[-1],
+                               controller="thesis")
     index = np.round(response.time / sim.PLANT_STEP).astype(int)
     keep = index < python.theta.size
     return run, response, python.theta[index[keep]], keep
@@ -61,16 +62,16 @@ def test_firmware_constants_are_the_data_coefficients():
     c = fil.firmware_constants()
     designed = control.DifferenceEquation.from_tf(control.thesis_cascade(800e-6, 3.2e-3).velocity,
                                                   digits=4)
-    realized = control.DifferenceEquation.from_tf(fil.firmware_cascade().velocity)
+    realized = control.DifferenceEquation.from_tf(fil.firmware_cascade("thesis").velocity)
     # the fixed-point integers stand for the printed coefficients to their resolution
     assert realized.b[0] == pytest.approx(designed.b[0], rel=1e-3)
     assert -realized.b[1] / realized.b[0] == pytest.approx(-designed.b[1] / designed.b[0], abs=1e-5)
     assert -realized.a[1] == pytest.approx(-designed.a[1], abs=1e-6)
-    position = float(np.squeeze(fil.firmware_cascade().position.num[0][0]))
+    position = float(np.squeeze(fil.firmware_cascade("thesis").position.num[0][0]))
     assert position == pytest.approx(data.scalar("position_p_gain").value, rel=1e-4)
     assert c["kInnerPeriodUs"] * 1e-6 == data.scalar("sample_period_inner").si
     assert fil.outer_period() == pytest.approx(data.scalar("sample_period_outer").si)
-    assert fil.firmware_velocity_filter() == control.VelocityFilter(0.5, 4)
+    assert fil.firmware_velocity_filter("thesis") == control.VelocityFilter(0.5, 4)
     assert c["kSupplyVoltage"] == sim.SUPPLY_VOLTAGE == data.scalar("drive_supply_voltage").si
 
 

@@ -27,15 +27,15 @@ def test_generator_detects_a_changed_design():
 def test_thesis_integers_are_the_printed_coefficients():
     """The thesis's build keeps the integers it always had (Eq. (101)-(102) as printed)."""
     fixed = redesign.fixed_point(redesign.thesis_design())
-    assert (fixed.inner_gain_q3, fixed.zero_complement_q16, fixed.pole_complement_q23,
+    assert (fixed.inner_gain_fixed, fixed.delta_shift, fixed.zero_complement_q16, fixed.pole_complement_q23,
             fixed.outer_gain_q16, fixed.low_pass_shift, fixed.average_shift) == \
-        (675, 3139, 40265, 47085, 1, 2)
+        (675, 0, 3139, 40265, 47085, 1, 2)
 
 
 def test_fixed_point_realizes_the_design():
     d = redesign.design()
     gain, zero, pole, position_gain = redesign.fixed_point(d).realized()
-    assert gain == pytest.approx(d.gain, rel=0.02)  # Q3: 1 part in 49
+    assert gain == pytest.approx(d.gain, rel=1e-3)  # Q7: 1 part in 785
     assert zero == pytest.approx(d.zero, abs=1 / 65536)
     assert pole == d.pole == 1.0
     assert position_gain == pytest.approx(d.position_gain, rel=1e-4)

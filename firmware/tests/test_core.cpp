@@ -333,12 +333,12 @@ TEST(velocity_estimate_converges_on_a_ramp_and_across_the_wrap) {
   CHECK_NEAR(estimate * kVelocityUnitRadS, steps * 256 * kVelocityUnitRadS, 4 * kVelocityUnitRadS);
   estimator.reset(0);
   estimate = estimator.update(8);
-  // first step: difference 8 counts = 2048 units, the low-pass (if any) halves it, the 4-sample
-  // average quarters it
-  CHECK_EQ(estimate, (2048 >> kVelocityLowPassShift) / 4);
+  // first step: difference 8 counts = 2048 units, the low-pass (if any) halves it, the mean over
+  // 2^kVelocityAverageShift samples divides it
+  CHECK_EQ(estimate, (2048 >> kVelocityLowPassShift) >> kVelocityAverageShift);
   estimator.reset(0);
   // a jump beyond 63 counts per tick is clamped: 63 x 256, then the filters
-  CHECK_EQ(estimator.update(1000), (63 * 256 >> kVelocityLowPassShift) / 4);
+  CHECK_EQ(estimator.update(1000), (63 * 256 >> kVelocityLowPassShift) >> kVelocityAverageShift);
   CHECK_EQ(wrap_sub_counts(kSubCountsPerTurn / 2), -kSubCountsPerTurn / 2);
   CHECK_EQ(wrap_sub_counts(-kSubCountsPerTurn / 2 - 1), kSubCountsPerTurn / 2 - 1);
 }
@@ -350,7 +350,11 @@ struct FloatCascade {
   double inner(double e) {  // [rad/s] -> [V], clamped (anti-windup: the clamped u is remembered)
     // d = e - z e[k-1], limited to the fixed point's +-16383/256 units (coefficients.h)
     const double limit = kInnerDeltaLimitQ8 / 256.0 * kVelocityUnitRadS;
-    const double d = std::max(-limit, std::min(limit, e - kInnerZero * e1));
+    double d = std::max(-limit, std::min(limit, e - kInnerZero * e1));
+    if (kInnerDeltaShift > 0) {  // d in Q(8 - s) velocity units, rounded (coefficients.h)
+      const double lsb = kVelocityUnitRadS / (256 >> kInnerDeltaShift);
+      d = std::floor(d / lsb + 0.5) * lsb;
+    }
     double u = kInnerGain * d + kInnerPole * u1;
     u = std::max(-5.0, std::min(5.0, u));
     e1 = e;
@@ -360,7 +364,7 @@ struct FloatCascade {
   static double outer(double e) {  // [rad] -> [rad/s]
 #if MBOT_POSITION_ERROR_IN_COUNTS
     const double count = 2 * M_PI / kSensorCounts;
-    e = std::floor(e / count + 0.5) * count;  // in whole counts (controller.h)
+    e = std::floor(e / count + 0.5 + 1e-9) * count;  // in whole counts, half up (controller.h)
 #endif
     return kOuterGain * e;
   }
@@ -373,7 +377,8 @@ TEST(inner_loop_matches_equation_101) {
 #ifdef MBOT_CONTROLLER_THESIS
   CHECK_EQ(kInnerZeroComplementQ16, 3139);  // Eq. (101)'s printed coefficients
   CHECK_EQ(kInnerPoleComplementQ23, 40265);
-  CHECK_EQ(kInnerGainQ3, 675);
+  CHECK_EQ(kInnerGainFixed, 675);
+  CHECK_EQ(kInnerDeltaShift, 0);
   CHECK_NEAR(kInnerGain, 110.0, 0.1);
 #endif
   LagCompensator fixed;

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cache
 
@@ -64,7 +65,7 @@ def _design(controller: str) -> "redesign.Design":
     return designs[controller]()
 
 
-def firmware_cascade(controller: str = "thesis") -> control.Cascade:
+def firmware_cascade(controller: str = "redesign") -> control.Cascade:
     """The controllers the firmware's build runs: the design its generated gains come from
     (``controller_gains.h``, checked against the design by ``tests/test_redesign.py``); for the
     thesis's build Eq. (101) with the printed coefficients (110, 0.9521, 0.9952) at 800 µs and
@@ -72,7 +73,7 @@ def firmware_cascade(controller: str = "thesis") -> control.Cascade:
     return _design(controller).cascade()
 
 
-def firmware_velocity_filter(controller: str = "thesis") -> control.VelocityFilter:
+def firmware_velocity_filter(controller: str = "redesign") -> control.VelocityFilter:
     """The firmware's §5.4 filter of that build (thesis: low-pass 1/2, mean of 4 samples)."""
     return _design(controller).filter
 
@@ -251,12 +252,15 @@ def fil_response(trace: Trace, joint: int = 1) -> FilResponse:
 
 def firmware_loop(drive: Drive, reference: StreamReference, theta0: float,
                   compute_delay: float, duration: float | None = None,
-                  step: float = PLANT_STEP, ideal_sensor: bool = False) -> control.CascadeResponse:
+                  step: float = PLANT_STEP, ideal_sensor: bool = False,
+                  controller: str = "redesign") -> control.CascadeResponse:
     """The firmware's loop in Python (:func:`mbotlib.control.simulate_cascade`): its
     coefficients, filter, anti-windup, 5 V supply, 14-bit sensor and delay, the drive model
     with friction, on the reference its segments produce; floating point throughout.
     ``ideal_sensor``: the exact angle and speed instead of the 14-bit angle and the §5.4
-    estimate from it (to tell the two causes of tracking error apart)."""
+    estimate from it (to tell the two causes of tracking error apart).  ``controller``: the
+    build's design (:func:`firmware_cascade`); the redesign's rounding of the position error to
+    whole counts is not modelled here."""
     t = reference.time
     if duration is not None:
         extra = max(0, int(round((duration - t[-1]) / outer_period())))
@@ -266,11 +270,12 @@ def firmware_loop(drive: Drive, reference: StreamReference, theta0: float,
     else:
         theta, omega = reference.theta, reference.omega
     return control.simulate_cascade(
-        drive, firmware_cascade(), t, theta, omega, feedforward=True,
+        drive, firmware_cascade(controller), t, theta, omega, feedforward=True,
         voltage_limit=SUPPLY_VOLTAGE, friction=True,
         angle_resolution=None if ideal_sensor else sensor_resolution(),
         velocity_from_angle=not ideal_sensor,
-        velocity_filter=None if ideal_sensor else firmware_velocity_filter(), anti_windup=True,
+        velocity_filter=None if ideal_sensor else firmware_velocity_filter(controller),
+        anti_windup=True,
         compute_delay=compute_delay, theta0=theta0, step=step)
 
 
@@ -313,7 +318,8 @@ class StepSettling:
 
 
 def step_settling(start_deg: ArrayLike, target_deg: ArrayLike, duration: float = 4.0,
-                  window: float = 1.0, controller: str = "thesis") -> StepSettling:
+                  window: float = 1.0, controller: str = "redesign",
+                  drives: Sequence[Drive] | None = None) -> StepSettling:
     """Run the step from ``start_deg`` to ``target_deg`` (six angles each) for ``duration``
     simulated seconds with the ``controller`` build and measure it (:class:`StepSettling`)."""
     from . import sim
@@ -322,7 +328,7 @@ def step_settling(start_deg: ArrayLike, target_deg: ArrayLike, duration: float =
     if start.shape != (6,) or target.shape != (6,):
         raise ValueError("start_deg and target_deg are six joint angles each")
     run = sim.run_script([protocol.all_joints_command(target) + "\n"], pose=start, trace=True,
-                         quiet_ms=duration * 1e3, controller=controller)
+                         quiet_ms=duration * 1e3, controller=controller, drives=drives)
     assert run.trace is not None
     count = sensor_resolution()
     error = (run.trace.theta - np.radians(target)) / count

@@ -63,12 +63,12 @@ def _sources() -> list[Path]:
     return [p for pattern in patterns for p in FIRMWARE_DIR.glob(pattern)]
 
 
-#: The joint controllers the firmware builds with (``make CONTROLLER=...``): the thesis's D1/D2
-#: (the default build) and the redesign of Chapter 8 (:mod:`mbotlib.redesign`).
-CONTROLLERS = ("thesis", "redesign")
+#: The joint controllers the firmware builds with (``make CONTROLLER=...``): the redesign of
+#: Chapter 8 (:mod:`mbotlib.redesign`, the default build) and the thesis's D1/D2 (Chapters 5-6).
+CONTROLLERS = ("redesign", "thesis")
 
 
-def build_firmware(controller: str = "thesis") -> Path:
+def build_firmware(controller: str = "redesign") -> Path:
     """Build the ELF (with ``controller``'s gains) and the harness unless they are newer than
     every source; returns the ELF.
 
@@ -76,7 +76,7 @@ def build_firmware(controller: str = "thesis") -> Path:
     """
     if controller not in CONTROLLERS:
         raise ValueError(f"controller must be one of {CONTROLLERS}, got {controller!r}")
-    build = BUILD_DIR if controller == "thesis" else BUILD_DIR / controller
+    build = BUILD_DIR if controller == CONTROLLERS[0] else BUILD_DIR / controller
     build.mkdir(parents=True, exist_ok=True)
     elf = build / ELF.name
     with open(BUILD_DIR / ".build.lock", "w") as lock:
@@ -87,7 +87,7 @@ def build_firmware(controller: str = "thesis") -> Path:
             return elf
         result = subprocess.run(["make", "-C", str(FIRMWARE_DIR), "all", "sim"],
                                 capture_output=True, text=True)
-        if result.returncode == 0 and controller != "thesis":
+        if result.returncode == 0 and controller != CONTROLLERS[0]:
             result = subprocess.run(["make", "-C", str(FIRMWARE_DIR), f"CONTROLLER={controller}",
                                      "all"], capture_output=True, text=True)
         if result.returncode != 0:
@@ -128,12 +128,19 @@ def write_plant_file(path: str | os.PathLike[str], drives: Sequence[Drive] | Non
             raise ValueError("the harness steps the full drive model (inductance=True)")
         ad, bd, decay = DriveStepper(drive, step, friction=friction).discretization()
         p = drive.params
+        # float(): a NumPy scalar's repr is not a number the harness reads
+        f = {k: repr(float(v)) for k, v in (("R_a", p.R_a), ("L_a", p.L_a), ("J_m", p.J_m),
+                                             ("B_T", p.B_T), ("J_t", drive.J_t),
+                                             ("load", drive.load_inertia), ("k_m", p.k_m),
+                                             ("K_r", p.K_r), ("coulomb", p.tau_T_dry),
+                                             ("breakaway", p.breakaway_torque),
+                                             ("decay", decay))}
         lines += [f"joint {j}",
-                  f"# R_a {p.R_a!r} L_a {p.L_a!r} J_m {p.J_m!r} B_T {p.B_T!r} J_t {drive.J_t!r}",
-                  f"load_inertia {drive.load_inertia!r}", f"friction {int(friction)}",
-                  f"k_m {p.k_m!r}", f"R_a {p.R_a!r}", f"K_r {p.K_r!r}",
-                  f"coulomb {p.tau_T_dry!r}", f"breakaway {p.breakaway_torque!r}",
-                  f"decay {decay!r}", "ad " + " ".join(repr(float(v)) for v in ad.ravel()),
+                  f"# R_a {f['R_a']} L_a {f['L_a']} J_m {f['J_m']} B_T {f['B_T']} J_t {f['J_t']}",
+                  f"load_inertia {f['load']}", f"friction {int(friction)}",
+                  f"k_m {f['k_m']}", f"R_a {f['R_a']}", f"K_r {f['K_r']}",
+                  f"coulomb {f['coulomb']}", f"breakaway {f['breakaway']}",
+                  f"decay {f['decay']}", "ad " + " ".join(repr(float(v)) for v in ad.ravel()),
                   "bd " + " ".join(repr(float(v)) for v in bd.ravel())]
     path = Path(path)
     path.write_text("\n".join(lines) + "\n")
@@ -219,14 +226,17 @@ class Simulator:
     cycle counts of the control tick) and, with ``trace=True``, :attr:`trace` what it recorded.
     ``speed`` throttles to that multiple of real time (default: as fast as the host allows).
     ``sensor_faults`` are ``(joint, kind, from_ms[, duration_ms])``; ``drives`` replaces
-    :func:`harness_drives`.
+    :func:`harness_drives`; ``controller`` the firmware build (:data:`CONTROLLERS`).
     """
 
     def __init__(self, eeprom: str | os.PathLike[str] | None = None, plant: str = "drive",
                  pose: Sequence[float] | None = None, sensor_offset: Sequence[float] | None = None,
                  sensor_faults: Iterable[tuple] = (), speed: float | None = None,
                  drives: Sequence[Drive] | None = None, trace: bool = False,
-                 start_timeout: float = 10.0) -> None:
+                 start_timeout: float = 10.0, controller: str = "redesign") -> None:
+        if controller not in CONTROLLERS:
+            raise ValueError(f"controller must be one of {CONTROLLERS}, got {controller!r}")
+        self.controller = controller
         self._scratch = tempfile.TemporaryDirectory(prefix="mbot-sim-")
         scratch = Path(self._scratch.name)
         plant_file = write_plant_file(scratch / "plant.txt", drives) if plant == "drive" else None
@@ -244,7 +254,7 @@ class Simulator:
     def start(self) -> str:
         if self._process is not None:
             raise SimulatorError("the simulator is already running")
-        elf = build_firmware()
+        elf = build_firmware(self.controller)
         report = Path(self._scratch.name) / "report.json"
         report.unlink(missing_ok=True)
         self._report_path = report
@@ -355,7 +365,7 @@ def run_script(commands: Iterable[str], plant: str = "drive",
                eeprom: str | os.PathLike[str] | None = None, quiet_ms: float = 20.0,
                drives: Sequence[Drive] | None = None, trace: bool = False,
                max_ms: float | None = None, timeout: float = 120.0,
-               controller: str = "thesis") -> ScriptRun:
+               controller: str = "redesign") -> ScriptRun:
     """Run commands through the harness's stdin/stdout mode; deterministic, cycle exact.
 
     Each command is sent after the reply to the previous one (or ``quiet_ms`` of simulated

@@ -22,11 +22,11 @@ constexpr double kInnerPeriodS = kInnerPeriodUs * 1e-6;
 // Velocity estimate, §5.4: first difference, then a first-order low-pass filter, then a
 // moving average. The thesis gives neither filter's constants; the design chooses them:
 // y += (x - y) / 2^kVelocityLowPassShift per 800 us sample (shift 0: no low-pass), then the mean
-// of 2^kVelocityAverageShift samples (1 or 4; the layout of joint_step.S holds 4).
+// of 2^kVelocityAverageShift samples (1, 2 or 4; the layout of joint_step.S holds 4).
 constexpr uint8_t kVelocityLowPassShift = MBOT_VELOCITY_LOW_PASS_SHIFT;
 constexpr uint8_t kVelocityAverageShift = MBOT_VELOCITY_AVERAGE_SHIFT;
 constexpr uint8_t kVelocityWindowSlots = 4;  // the layout of joint_step.S
-static_assert(kVelocityLowPassShift <= 1 && (kVelocityAverageShift == 0 || kVelocityAverageShift == 2),
+static_assert(kVelocityLowPassShift <= 1 && kVelocityAverageShift <= 2,
               "joint_step.S's estimate");
 constexpr uint8_t kVelocityAverageLength = 1u << kVelocityAverageShift;
 
@@ -68,26 +68,32 @@ constexpr int32_t kDriveFraction = 2048;
 constexpr int32_t kDriveLimit = int32_t(kDacMidScale) * kDriveFraction - 128;  // 5 V - 1/16 code
 //
 // Inner loop, rewritten so that the two constants near 1 become small complements:
-//   d[k] = e[k] - z e[k-1] = (e[k] - e[k-1]) + (1 - z) e[k-1]      [velocity units, Q8]
+//   d[k] = e[k] - z e[k-1] = (e[k] - e[k-1]) + (1 - z) e[k-1]      [velocity units]
 //   u[k] = G d[k] + u[k-1] - (1 - p) u[k-1]                          [Q11 codes]
-// with (1 - z) in Q16 (then >> 8), G in Q3 codes per unit (x d in Q8 = Q11), and (1 - p) in
-// Q23 applied to u[k-1] / 128 (an int16), then >> 16.  (p = 1, a PI controller: (1 - p) = 0.)
-// The integers are generated from the design (controller_gains.h), rounded to nearest.
-constexpr int32_t kInnerGainQ3 = MBOT_INNER_GAIN_Q3;
+// d is formed in Q8 ((1 - z) in Q16, then >> 8), clamped, and rounded to Q(8 - s) (an int16);
+// G is in Q(3 + s) codes per unit, so that G d is in Q11; (1 - p) is in Q23, applied to
+// u[k-1] / 128 (an int16), then >> 16.  p = 1 is a PI controller ((1 - p) = 0).  The shift s
+// (kInnerDeltaShift) gives d the range the gain needs: the thesis's G = 110 V per rad/s saturates
+// the drive long before 64 units (s = 0, d in Q8); a gain ~10 times smaller needs d up to 2048
+// units (s = 4, d in Q4).  The integers are generated from the design (controller_gains.h).
+constexpr uint8_t kInnerDeltaShift = MBOT_INNER_DELTA_SHIFT;
+constexpr int32_t kInnerGainFixed = MBOT_INNER_GAIN_FIXED;
 constexpr int32_t kInnerZeroComplementQ16 = MBOT_INNER_ZERO_COMPLEMENT_Q16;
 constexpr int32_t kInnerPoleComplementQ23 = MBOT_INNER_POLE_COMPLEMENT_Q23;
+static_assert(kInnerDeltaShift == 0 || kInnerDeltaShift == 4, "joint_step.S's increment formats");
 // The design values they stand for (the floating-point reference of the host tests).
-constexpr double kInnerGain = kInnerGainQ3 / (kVelocityUnitRadS * kDacCodesPerVolt * 8);
+constexpr double kInnerGain =
+    kInnerGainFixed / (kVelocityUnitRadS * kDacCodesPerVolt * 8 * (1L << kInnerDeltaShift));
 constexpr double kInnerZero = 1.0 - kInnerZeroComplementQ16 / 65536.0;
 constexpr double kInnerPole = 1.0 - kInnerPoleComplementQ23 / 8388608.0;
-static_assert(kInnerGainQ3 > 0 && kInnerGainQ3 < 32768 && kInnerZeroComplementQ16 >= 0 &&
+static_assert(kInnerGainFixed > 0 && kInnerGainFixed < 65536 && kInnerZeroComplementQ16 >= 0 &&
               kInnerZeroComplementQ16 < 65536 && kInnerPoleComplementQ23 >= 0 &&
               kInnerPoleComplementQ23 < 65536, "16-bit multiplier operands");
-// d is clamped to +-64 units (an int16 in Q8).  With the thesis's G this never changes the output
-// (G x 64 units = 2.6 x full scale); with a smaller G it bounds the command's change per sample
-// to G x 64 units (the redesign: 1 V per 800 us, so that a large step reaches the supply in 4 ms
-// against the drive's 60 ms time constant), and small signals stay linear.
-constexpr int32_t kInnerDeltaLimitQ8 = 64 * 256 - 1;
+// d in Q8 is clamped to what rounds to an int16 in Q(8 - s): +-64 units (s = 0), +-2048 (s = 4).
+// Beyond it the command saturates whatever u[k-1] is, so the clamp is exact.
+constexpr int32_t kInnerDeltaLimitQ8 = kInnerDeltaShift == 0 ? 64 * 256 - 1 : (32767L << kInnerDeltaShift);
+static_assert(double(kInnerGainFixed) * (kInnerDeltaLimitQ8 >> kInnerDeltaShift) >= 2.0 * kDriveLimit,
+              "the clamp of d must not change the output");
 //
 // Outer loop, Eq. (102) in velocity units: K_p rad/s per rad x T_sv per tick, applied to
 // (position error / 8) in Q16.  Errors beyond kPositionErrorLimit (11.25 deg) are clamped there

@@ -27,15 +27,16 @@ struct LagCompensator {
   // one that is coarse against its input, (1 - z) e[k-1] in Q8, carries its remainder to the
   // next tick (error feedback: the truncations sum to less than one LSB over any run).
   int32_t update(int16_t e, bool& saturated) {
-    // d = (e - e[k-1]) + (1 - z) e[k-1], Q8 velocity units
+    // d = (e - e[k-1]) + (1 - z) e[k-1], Q8 velocity units, then Q(8 - s)
     const int32_t term = multiply(error_, kInnerZeroComplementQ16) + carry_;
     carry_ = static_cast<uint8_t>(term & 0xFF);
     int32_t d = (int32_t(e) - error_) * 256 + (term >> 8);
     if (d > kInnerDeltaLimitQ8) d = kInnerDeltaLimitQ8;
     if (d < -kInnerDeltaLimitQ8) d = -kInnerDeltaLimitQ8;
+    d = (d + ((1L << kInnerDeltaShift) >> 1)) >> kInnerDeltaShift;  // Q(8 - s), rounded
     // u = G d + u[k-1] - (1 - p) u[k-1]; |u[k-1]| / 128 < 2^15 (x 2, then a byte shift)
     const int16_t scaled = static_cast<int16_t>(((output_ + 64) * 2) >> 8);
-    int32_t u = multiply(int16_t(d), kInnerGainQ3) + output_ -
+    int32_t u = multiply(int16_t(d), kInnerGainFixed) + output_ -
                 ((multiply(scaled, kInnerPoleComplementQ23) + 32768) >> 16);
     if (u > kDriveLimit) {
       u = kDriveLimit;

@@ -68,12 +68,12 @@ static_assert(offsetof(JointStep, estimator) + offsetof(VelocityEstimator, previ
                   offsetof(JointStep, offset) == kStepOffset && offsetof(JointStep, target) == kStepTarget &&
                   offsetof(JointStep, feedforward) == kStepFeedforward && sizeof(JointStep) == kStepSize,
               "hal/joint_step.S assumes this layout");
-static_assert(kInnerGainQ3 == MBOT_INNER_GAIN_Q3 && kInnerZeroComplementQ16 == MBOT_INNER_ZERO_COMPLEMENT_Q16 &&
+static_assert(kInnerGainFixed == MBOT_INNER_GAIN_FIXED && kInnerDeltaShift == MBOT_INNER_DELTA_SHIFT && kInnerZeroComplementQ16 == MBOT_INNER_ZERO_COMPLEMENT_Q16 &&
                   kInnerPoleComplementQ23 == MBOT_INNER_POLE_COMPLEMENT_Q23 &&
                   kOuterGainQ16 == MBOT_OUTER_GAIN_Q16 &&
                   kVelocityLowPassShift == MBOT_VELOCITY_LOW_PASS_SHIFT &&
                   kVelocityAverageShift == MBOT_VELOCITY_AVERAGE_SHIFT &&
-                  kInnerDeltaLimitQ8 == 16383 && kDriveLimit == 4194176 && kVelocityCountsLimit == 63 &&
+                  kInnerDeltaLimitQ8 == (kInnerDeltaShift ? 524272 : 16383) && kDriveLimit == 4194176 && kVelocityCountsLimit == 63 &&
                   kPositionErrorLimit == 131071 && kSubCountsPerTurn == 4194304,
               "hal/joint_step.S uses these constants (the gains through controller_gains.h)");
 extern "C" uint16_t mbot_joint_step(JointStep* step, uint16_t frame, uint8_t outer);

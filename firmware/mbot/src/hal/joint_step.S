@@ -158,8 +158,13 @@ joint_body:
   ror   r18
   asr   r19
   ror   r18
+.elseif MBOT_VELOCITY_AVERAGE_SHIFT == 1
+  subi  r18, 0xFF               ; (y + 1) / 2, rounded
+  sbci  r19, 0xFF
+  asr   r19
+  ror   r18
 .elseif MBOT_VELOCITY_AVERAGE_SHIFT != 0
-  .error "joint_step.S implements a mean of 1 or 4 samples"
+  .error "joint_step.S implements a mean of 1, 2 or 4 samples"
 .endif
   ldd   r20, Z+NEXT             ; X = &window[next]
   mov   r26, r20
@@ -326,6 +331,7 @@ joint_body:
   add   r20, r24                ; d = (e - e[k-1]) << 8 + m = r18:r21:r20:r23
   adc   r21, r25
   adc   r18, r26
+.if MBOT_INNER_DELTA_SHIFT == 0
   cpi   r23, 0x00               ; clamp d to +-16383 (Q8 velocity units)
   ldi   r26, 0x40
   cpc   r20, r26
@@ -346,8 +352,50 @@ joint_body:
   ldi   r23, 0x01
   ldi   r20, 0xC0
 4:
-  ldi   r26, lo8(MBOT_INNER_GAIN_Q3)   ; G in Q3
-  ldi   r27, hi8(MBOT_INNER_GAIN_Q3)
+.elseif MBOT_INNER_DELTA_SHIFT == 4
+  cpi   r23, 0xF1               ; clamp d to +-524272 (Q8; 2048 units) ...
+  ldi   r26, 0xFF
+  cpc   r20, r26
+  ldi   r26, 0x07
+  cpc   r21, r26
+  cpc   r18, r1
+  brlt  3f
+  ldi   r23, 0xF0
+  ldi   r20, 0xFF
+  ldi   r21, 0x07
+  rjmp  4f
+3:
+  cpi   r23, 0x10
+  cpc   r20, r1
+  ldi   r26, 0xF8
+  cpc   r21, r26
+  ldi   r26, 0xFF
+  cpc   r18, r26
+  brge  4f
+  ldi   r23, 0x10
+  ldi   r20, 0x00
+  ldi   r21, 0xF8
+4:
+  subi  r23, 0xF8               ; ... then (d + 8) >> 4: Q4, an int16 in r20:r23
+  sbci  r20, 0xFF
+  sbci  r21, 0xFF
+  asr   r21
+  ror   r20
+  ror   r23
+  asr   r21
+  ror   r20
+  ror   r23
+  asr   r21
+  ror   r20
+  ror   r23
+  asr   r21
+  ror   r20
+  ror   r23
+.else
+  .error "joint_step.S implements d in Q8 or Q4"
+.endif
+  ldi   r26, lo8(MBOT_INNER_GAIN_FIXED)   ; G in Q(3 + s)
+  ldi   r27, hi8(MBOT_INNER_GAIN_FIXED)
   MULSU16 r18, r19, r24, r25, r23, r20, r26, r27   ; r25:r24:r19:r18 = G d
   ldd   r20, Z+OUTPUT           ; u[k-1]
   ldd   r21, Z+OUTPUT+1
