@@ -211,7 +211,7 @@ def count_kick(design: Design) -> float:
     return design.gain * count / period * design.filter.low_pass / design.filter.average
 
 
-def design(position_gain: float = 100.0, gain: float = 11.0, average: int = 1) -> Design:
+def design(position_gain: float = 100.0, gain: float = 11.0, average: int = 2) -> Design:
     """The redesigned cascade: ``D_1`` a PI controller whose zero is the mechanical pole of the
     drive at its mean joint-2 inertia (``z_0 = exp(-T_sv / τ_m)``), gain ``K``; the estimate the
     plain first difference averaged over four samples; ``D_2 = K_p``.  The defaults are the

@@ -414,9 +414,10 @@ TEST(inner_loop_matches_equation_101) {
 TEST(outer_loop_matches_equation_102) {
   double worst = 0;
   for (int32_t error = -200000; error <= 200000; error += 37) {
-    const double reference = FloatCascade::outer(error * kRadPerSubCount) / kVelocityUnitRadS;
-    const double limited = std::max(-double(kOuterLimit), std::min(double(kOuterLimit), reference));
-    worst = std::max(worst, std::fabs(position_control(error) - limited));
+    // the error clamped at kPositionErrorLimit (then, in the redesign, rounded to whole counts)
+    const int32_t clamped = std::max(-kPositionErrorLimit, std::min(kPositionErrorLimit, error));
+    const double reference = FloatCascade::outer(clamped * kRadPerSubCount) / kVelocityUnitRadS;
+    worst = std::max(worst, std::fabs(position_control(error) - reference));
   }
   CHECK(worst <= 1.0);  // one velocity unit (1.9e-3 rad/s)
   std::printf("  outer loop: fixed point vs Eq. (102), worst %.3f velocity units\n", worst);

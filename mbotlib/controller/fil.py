@@ -310,11 +310,14 @@ class StepSettling:
     """A ``G3`` step of all six joints on the firmware in the loop, from the plant's angles in the
     harness trace, per joint in sensor counts: the final error against the target, the
     peak-to-peak over the last ``window`` seconds (a limit cycle if above 2), and the overshoot
-    past the target."""
+    past the target; and the settling time [s] into the band of 2 % of the step or one count,
+    whichever is wider, from the start of the run (an upper bound: it includes the command's
+    transmission, under 3 ms)."""
 
     final_error: Array
     peak_to_peak: Array
     overshoot: Array
+    settling_time: Array
 
 
 def step_settling(start_deg: ArrayLike, target_deg: ArrayLike, duration: float = 4.0,
@@ -335,4 +338,56 @@ def step_settling(start_deg: ArrayLike, target_deg: ArrayLike, duration: float =
     last = run.trace.tick_time >= run.trace.tick_time[-1] - window
     direction = np.sign(target - start)
     overshoot = np.maximum(0.0, (error * direction).max(axis=0))
-    return StepSettling(error[-1], np.ptp(error[last], axis=0), overshoot)
+    band = np.maximum(0.02 * np.abs(np.radians(target - start)) / count, 1.0)
+    outside = np.abs(error) > band
+    time = run.trace.tick_time
+    settling = np.array([time[np.nonzero(outside[:, j])[0][-1] + 1] if outside[:, j].any()
+                         else time[0] for j in range(6)])
+    return StepSettling(error[-1], np.ptp(error[last], axis=0), overshoot, settling)
+
+
+@dataclass(frozen=True)
+class Tracking:
+    """Joint 1 following the Fig. 6.8 LSPB on the firmware in the loop: the sampling instants from
+    the stream's first sample [s], the plant angle and the set path there [rad]."""
+
+    time: Array
+    theta: Array
+    set_path: Array
+
+    @property
+    def error(self) -> Array:
+        return self.set_path - self.theta
+
+
+def fig_6_8_tracking(controller: str = "redesign", duration: float = 1.0, points: int = 40,
+                     hold: float = 0.1, dwell: float = 0.5) -> Tracking:
+    """§6.4's test (Fig. 6.8): joint 1 from 1° to 57° (``lspb_test_hw``) along an LSPB of
+    ``duration`` streamed as ``points`` G7 segments after a ``hold``, then a ``dwell``; run in the
+    harness's deterministic mode (the Chapter 6 notebook streams the same knots through MBot)."""
+    from ..data import scalar
+    from ..trajectory import lspb
+    from . import sim
+
+    start_deg, end_deg = scalar("lspb_test_hw").value
+    t_knots, knots = stream_knots(duration, math.radians(start_deg), math.radians(end_deg),
+                                  points, t_hold=hold)
+    lspb_start, lspb_duration = t_knots[1], t_knots[-1] - t_knots[1]
+    t_knots, knots = np.append(t_knots, t_knots[-1] + dwell), np.append(knots, knots[-1])
+    knots_deg = np.degrees(knots)
+    script = []
+    for k in range(1, len(t_knots)):
+        q = [0.0] * 6
+        q[0] = knots_deg[k]
+        script.append(protocol.segment_command(q, t_knots[k] - t_knots[k - 1],
+                                               more=k < len(t_knots) - 1) + "\n")
+    run = sim.run_script(script, pose=[start_deg, 0, 0, 0, 0, 0], trace=True, quiet_ms=300.0,
+                         controller=controller)
+    assert run.trace is not None
+    response = fil_response(run.trace, 1)
+    reference = stream_reference(response.start_counts, knots_deg, t_knots)
+    window = response.time <= reference.time[-1]
+    t = response.time[window]
+    path = lspb(math.radians(start_deg), math.radians(end_deg), lspb_duration,
+                np.clip(t - lspb_start, 0, lspb_duration)).position[:, 0]
+    return Tracking(t, response.theta[window], path)
