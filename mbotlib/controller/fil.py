@@ -2,14 +2,14 @@
 and the same discrete cascaded loop in Python (§6.4, Fig. 6.8).
 
 The firmware (``firmware/``) runs Eq. (101)-(102) in fixed point on 14-bit sensor readings and
-writes 12-bit DAC codes; the harness steps the drives of :func:`mbotlib.controller.sim.harness_drives`.
+writes 12-bit DAC codes; the harness steps the drives of
+:func:`mbotlib.controller.sim.harness_drives`.
 :func:`firmware_loop` runs the identical loop in Python -- the same drive and friction model
 (:class:`mbotlib.drive.DriveStepper`, same step), the firmware's coefficients and velocity
 filter read from ``coefficients.h``, its anti-windup, its 14-bit quantization, its sampling-to-
 output delay, and exactly the reference its streamed segments produce
 (:func:`stream_reference`) -- in floating point.
 
-* :func:`firmware_constants`: the numbers of ``firmware/mbot/src/core/coefficients.h``;
 * :func:`firmware_cascade`, :func:`firmware_velocity_filter`: the firmware's controller;
 * :func:`stream_knots`, :func:`stream_reference`: a trajectory as G7 segments, and what the
   firmware makes of them (an exact integer replica);
@@ -20,23 +20,27 @@ output delay, and exactly the reference its streamed segments produce
 from __future__ import annotations
 
 import math
-import re
 from collections.abc import Sequence
 from dataclasses import dataclass
-from functools import cache
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .. import control, redesign
+from ..drive import Drive
 from . import protocol
 from .client import MBot
-from ..drive import Drive
-from .sim import F_CPU, FIRMWARE_DIR, PLANT_STEP, SUPPLY_VOLTAGE, Trace
+from .firmware import (
+    SUPPLY_VOLTAGE,
+    clock_hz,
+    dac_volts,
+    firmware_constants,
+    sensor_counts,
+    sub_counts_per_turn,
+)
+from .sim import PLANT_STEP, Trace
 
 Array = NDArray[np.float64]
-
-COEFFICIENTS_H = FIRMWARE_DIR / "mbot" / "src" / "core" / "coefficients.h"
 
 #: How closely the firmware in the loop and :func:`firmware_loop` must agree on a trajectory:
 #: max and RMS of the angle difference [rad].  They run the same equations, one in fixed point
@@ -48,14 +52,6 @@ COEFFICIENTS_H = FIRMWARE_DIR / "mbot" / "src" / "core" / "coefficients.h"
 #: and 2.5 mrad RMS (the Chapter 6 notebook recomputes that envelope).
 AGREEMENT_TOLERANCE = 6e-3
 AGREEMENT_RMS = 2.5e-3
-
-
-@cache
-def firmware_constants() -> dict[str, float]:
-    """The literal constants of ``coefficients.h`` (``constexpr ... kName = <number>;``), so
-    that the Python model uses the firmware's numbers, not copies of them."""
-    pattern = re.compile(r"constexpr\s+\w+\s+(k\w+)\s*=\s*([-+]?[0-9.]+(?:e[-+]?\d+)?)[fuUL]*\s*;")
-    return {name: float(value) for name, value in pattern.findall(COEFFICIENTS_H.read_text())}
 
 
 def _design(controller: str) -> "redesign.Design":
@@ -90,9 +86,6 @@ def outer_period() -> float:
 
 
 # --- streamed trajectories -------------------------------------------------------------
-
-SUB_COUNTS_PER_TURN = 2**22
-
 
 def _scale_rounded(value: int, numerator: int, denominator: int) -> int:
     """``round(value * numerator / denominator)``, half away from zero (robot.cpp)."""
@@ -169,7 +162,7 @@ def stream_reference(start_counts: int, knots_deg: ArrayLike, t_knots: ArrayLike
         target = end
     samples += [target] * (extra + 1)
     feedforward += [0] * (extra + 1)
-    unit = 2 * math.pi / SUB_COUNTS_PER_TURN
+    unit = 2 * math.pi / sub_counts_per_turn()
     velocity_unit = unit / (c["kInnerPeriodUs"] * 1e-6)
     n = len(samples)
     time = np.arange(n, dtype=np.float64) * period_us * 1e-6
@@ -181,22 +174,14 @@ def run_stream(port: str, t_knots: ArrayLike, knots_deg: ArrayLike, joint: int =
     """Stream knots for ``joint`` (the other joints hold) to the controller on ``port`` (the
     simulator's or the hardware's) through :class:`MBot`, wait until the controller has run
     every segment, and return its status then.  The first knot is where the joint is held."""
-    import time
-
     knots = np.asarray(knots_deg, dtype=float)
     with MBot(port, timeout=timeout) as bot:
         held = bot.status().targets
         q = np.repeat(held[None], knots.size, axis=0)
         q[:, joint - 1] = knots
         bot.stream(t_knots, q)
-        deadline = time.monotonic() + timeout
-        status = bot.status()
-        while status.queued:
-            if time.monotonic() > deadline:
-                raise TimeoutError(f"the stream did not finish within {timeout} s")
-            time.sleep(0.005)
-            status = bot.status()
-        return status
+        return bot.wait_for(lambda status: not status.queued, timeout, interval=0.005,
+                            what="the stream's end")
 
 
 # --- the two sides on one time base ----------------------------------------------------
@@ -233,7 +218,7 @@ def fil_response(trace: Trace, joint: int = 1) -> FilResponse:
     ticks = trace.tick_cycle[first:]
 
     def grid(cycles: NDArray[np.int64]) -> Array:  # the plant's step index (plant.c)
-        return np.floor(cycles / F_CPU / PLANT_STEP + 1e-9)
+        return np.floor(cycles / clock_hz() / PLANT_STEP + 1e-9)
 
     frames = trace.sensor[(trace.sensor[:, 1] == j) & (trace.sensor[:, 0] >= ticks[0])]
     dacs = trace.dac[(trace.dac[:, 1] == j) & (trace.dac[:, 0] >= ticks[0])]
@@ -244,10 +229,11 @@ def fil_response(trace: Trace, joint: int = 1) -> FilResponse:
     held = trace.sensor[(trace.sensor[:, 1] == j) & (trace.sensor[:, 0] < start)]
     t0 = grid(ticks[:1])[0] * PLANT_STEP
     return FilResponse(time=grid(ticks) * PLANT_STEP - t0, theta=trace.theta[first:, j],
-                       omega=trace.omega[first:, j], voltage_time=dacs[:, 0] / F_CPU - t0,
-                       voltage=(dacs[:, 2] - 2048.0) * SUPPLY_VOLTAGE / 2048, compute_delay=delay,
-                       theta0=float(trace.theta[first, j]), start_counts=int(held[-1, 2]) & 0x3FFF,
-                       counts=frames[:n, 2] & 0x3FFF, codes=dacs[:n, 2])
+                       omega=trace.omega[first:, j], voltage_time=dacs[:, 0] / clock_hz() - t0,
+                       voltage=dac_volts(dacs[:, 2]), compute_delay=delay,
+                       theta0=float(trace.theta[first, j]),
+                       start_counts=int(sensor_counts(held[-1, 2])),
+                       counts=sensor_counts(frames[:n, 2]), codes=dacs[:n, 2])
 
 
 def firmware_loop(drive: Drive, reference: StreamReference, theta0: float,
