@@ -1,5 +1,5 @@
-# Three parts: the front matter (what this is, how to read, rerun and check it, the
-# reproduction report); Chapters 1-7; Appendices A-D, then the bibliography.
+# The front matter (what this is, how to read, rerun and check it, the reproduction report);
+# Chapters 1-7; beyond the thesis, Chapter 8; Appendices A-D, then the bibliography.
 # List only files that exist: a missing one breaks the build.
 format: jb-book
 root: book/intro
@@ -19,6 +19,9 @@ parts:
       - file: notebooks/ch05_prototype
       - file: notebooks/ch06_results
       - file: notebooks/ch07_conclusion
+  - caption: Beyond the thesis
+    chapters:
+      - file: notebooks/ch08_controller_redesign
   - caption: Appendices
     chapters:
       - file: notebooks/appA_drive_identification

@@ -257,9 +257,14 @@ def check(claim_id: str, value: Any) -> Claim:
     value is recorded as the new ``ours`` (and the status derived from it) instead.
     Returns the claim; print it to show ``Claim.summary()``.
     """
-    claim = get(claim_id)
+    return _verify(get(claim_id), value, _record)
+
+
+def _verify(claim: Claim, value: Any, record: Any) -> Claim:
+    """:func:`check`'s logic for one entry; ``record`` writes the value when recording."""
+    claim_id = claim.id
     if os.environ.get(RECORD_ENV) == "1":
-        return _record(claim, value)
+        return record(claim, value)
     if value is None:
         if claim.status != "not-reproducible":
             raise ClaimError(f"{claim_id}: no value given, but the claim is {claim.status!r}")
@@ -316,6 +321,109 @@ def dump_ledger(raw: dict[str, Any]) -> str:
     header = {k: v for k, v in raw.items() if k != "claims"}
     return yaml.dump({**header, "claims": claims}, Dumper=_LedgerDumper, sort_keys=False,
                      allow_unicode=True, width=100)
+
+
+# --- results of our own system, beyond the thesis: data/results.yaml ---------------------------
+#
+# The same mechanism for numbers that are not the thesis's: each result has a ``target`` (what
+# our system must achieve, with ``kind: upper-bound`` for "at most") instead of ``thesis``,
+# ``ours`` recorded by the code (MBOT_RECORD_CLAIMS=1), a ``regression`` bound, and a status
+# ``meets`` or ``misses`` (with a note saying why) derived from them.
+
+RESULTS_FILE = DATA_DIR / "results.yaml"
+#: A result's status, and the ledger status whose logic it follows.
+RESULT_STATUSES = {"meets": "reproduced", "misses": "deviates"}
+RESULT_MARKS = {"meets": "✓", "misses": "✗"}
+
+
+@dataclass
+class Result(Claim):
+    """One entry of ``data/results.yaml``; ``thesis`` holds the target."""
+
+    @property
+    def result_status(self) -> str:
+        return {v: k for k, v in RESULT_STATUSES.items()}.get(self.status, self.status)
+
+    def summary(self) -> str:
+        unit = "" if self.unit in ("-", "") else f" {self.unit}"
+        bound = "at most " if self.kind == "upper-bound" else ""
+        return (f"{RESULT_MARKS.get(self.result_status, '?')} {self.id} [{self.source}] "
+                f"{self.quantity}: target {bound}{brief(self.thesis)}{unit}, ours "
+                f"{brief(self.ours)}{unit} — {self.result_status}")
+
+
+def _result_entry(entry: dict[str, Any], path: Path) -> dict[str, Any]:
+    if not isinstance(entry, dict) or "target" not in entry or "thesis" in entry:
+        raise DataError(f"{path}: each result has a 'target' (and no 'thesis'): {entry!r}")
+    if entry.get("status") not in RESULT_STATUSES:
+        raise DataError(f"{path}, result {entry.get('id')!r}: status must be one of "
+                        f"{tuple(RESULT_STATUSES)}")
+    out = {k: v for k, v in entry.items() if k != "target"}
+    out["thesis"], out["status"] = entry["target"], RESULT_STATUSES[entry["status"]]
+    return out
+
+
+@cache
+def load_results(path: Path = RESULTS_FILE) -> dict[str, Result]:
+    """Every result of ``data/results.yaml``, by id."""
+    try:
+        raw = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    except yaml.YAMLError as error:
+        raise DataError(f"{path}: not valid YAML: {error}") from None
+    if not isinstance(raw, dict) or not isinstance(raw.get("results"), list):
+        raise DataError(f"{path}: expected a mapping with a 'results' list")
+    out: dict[str, Result] = {}
+    for entry in raw["results"]:
+        claim = _parse(_result_entry(entry, Path(path)), "results", Path(path))
+        if claim.id in out:
+            raise DataError(f"{path}: result id {claim.id!r} appears twice")
+        out[claim.id] = Result(**vars(claim))
+    return out
+
+
+def check_result(result_id: str, value: Any) -> Result:
+    """:func:`check` for a result of ``data/results.yaml``."""
+    try:
+        result = load_results()[result_id]
+    except KeyError:
+        raise KeyError(f"no result {result_id!r} in {RESULTS_FILE}") from None
+    _verify(result, value, _record_result)
+    return result
+
+
+def _record_result(result: Claim, value: Any) -> Claim:
+    assert result.file is not None
+    plain = _as_plain(value, result.kind)
+    with open(result.file, "r+", encoding="utf-8") as handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        raw = yaml.safe_load(handle.read())
+        for entry in raw["results"]:
+            if entry["id"] == result.id:
+                entry["ours"] = result.ours = plain
+                result.status = result.expected_status()
+                entry["status"] = {v: k for k, v in RESULT_STATUSES.items()}[result.status]
+        handle.seek(0)
+        handle.truncate()
+        order = ("id", "source", "quantity", "unit", "kind", "target", "ours", "tolerance",
+                 "regression", "status", "note")
+        results = [{k: e[k] for k in order if k in e} for e in raw["results"]]
+        header = {k: v for k, v in raw.items() if k != "results"}
+        handle.write(yaml.dump({**header, "results": results}, Dumper=_LedgerDumper,
+                               sort_keys=False, allow_unicode=True, width=100))
+    load_results.cache_clear()
+    return result
+
+
+def results_table(results: dict[str, Result] | None = None) -> str:
+    """The results as a Markdown table: target, ours, status."""
+    results = load_results() if results is None else results
+    lines = ["| result | quantity | target | ours | status |", "|---|---|---|---|---|"]
+    for r in results.values():
+        unit = "" if r.unit in ("-", "") else f" {r.unit}"
+        bound = "≤ " if r.kind == "upper-bound" else ""
+        lines.append(f"| `{r.id}` | {r.quantity} | {bound}{brief(r.thesis)}{unit} | "
+                     f"{brief(r.ours)}{unit} | {RESULT_MARKS[r.result_status]} {r.result_status} |")
+    return "\n".join(lines)
 
 
 def counts(ledger: dict[str, Claim] | None = None) -> tuple[Counter[str], dict[str, Counter[str]]]:

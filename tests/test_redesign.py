@@ -27,8 +27,9 @@ def test_generator_detects_a_changed_design():
 def test_thesis_integers_are_the_printed_coefficients():
     """The thesis's build keeps the integers it always had (Eq. (101)-(102) as printed)."""
     fixed = redesign.fixed_point(redesign.thesis_design())
-    assert (fixed.inner_gain_fixed, fixed.delta_shift, fixed.zero_complement_q16, fixed.pole_complement_q23,
-            fixed.outer_gain_q16, fixed.low_pass_shift, fixed.average_shift) == \
+    assert (fixed.inner_gain_fixed, fixed.delta_shift, fixed.zero_complement_q16,
+            fixed.pole_complement_q23, fixed.outer_gain_q16, fixed.low_pass_shift,
+            fixed.average_shift) == \
         (675, 0, 3139, 40265, 47085, 1, 2)
 
 

@@ -54,7 +54,7 @@ AGREEMENT_TOLERANCE = 6e-3
 AGREEMENT_RMS = 2.5e-3
 
 
-def _design(controller: str) -> "redesign.Design":
+def _design(controller: str) -> redesign.Design:
     designs = {"thesis": redesign.thesis_design, "redesign": redesign.design}
     if controller not in designs:
         raise ValueError(f"controller must be one of {tuple(designs)}, got {controller!r}")
@@ -304,6 +304,8 @@ class StepSettling:
     peak_to_peak: Array
     overshoot: Array
     settling_time: Array
+    time: Array            # the sampling instants [s]
+    error: Array           # (n, 6) plant angle minus target [counts]
 
 
 def step_settling(start_deg: ArrayLike, target_deg: ArrayLike, duration: float = 4.0,
@@ -316,7 +318,8 @@ def step_settling(start_deg: ArrayLike, target_deg: ArrayLike, duration: float =
     start, target = np.asarray(start_deg, dtype=float), np.asarray(target_deg, dtype=float)
     if start.shape != (6,) or target.shape != (6,):
         raise ValueError("start_deg and target_deg are six joint angles each")
-    run = sim.run_script([protocol.all_joints_command(target) + "\n"], pose=start, trace=True,
+    run = sim.run_script([protocol.all_joints_command(target) + "\n"], pose=start.tolist(),
+                         trace=True,
                          quiet_ms=duration * 1e3, controller=controller, drives=drives)
     assert run.trace is not None
     count = sensor_resolution()
@@ -327,9 +330,11 @@ def step_settling(start_deg: ArrayLike, target_deg: ArrayLike, duration: float =
     band = np.maximum(0.02 * np.abs(np.radians(target - start)) / count, 1.0)
     outside = np.abs(error) > band
     time = run.trace.tick_time
-    settling = np.array([time[np.nonzero(outside[:, j])[0][-1] + 1] if outside[:, j].any()
+    # nan where the joint is still outside the band at the end
+    settling = np.array([np.nan if outside[-1, j] else
+                         time[np.nonzero(outside[:, j])[0][-1] + 1] if outside[:, j].any()
                          else time[0] for j in range(6)])
-    return StepSettling(error[-1], np.ptp(error[last], axis=0), overshoot, settling)
+    return StepSettling(error[-1], np.ptp(error[last], axis=0), overshoot, settling, time, error)
 
 
 @dataclass(frozen=True)
@@ -355,7 +360,7 @@ def fig_6_8_tracking(controller: str = "redesign", duration: float = 1.0, points
     from ..trajectory import lspb
     from . import sim
 
-    start_deg, end_deg = scalar("lspb_test_hw").value
+    start_deg, end_deg = (float(v) for v in np.asarray(scalar("lspb_test_hw").value))
     t_knots, knots = stream_knots(duration, math.radians(start_deg), math.radians(end_deg),
                                   points, t_hold=hold)
     lspb_start, lspb_duration = t_knots[1], t_knots[-1] - t_knots[1]
