@@ -13,6 +13,7 @@ results:
   regression:
     abs: 0.01
   status: meets
+  evidence: companion
 - id: r8.linear.overshoot_inner
   source: §4.1.1, Eq. (56)
   quantity: velocity-loop overshoot of the redesign, worst joint and inertia (linear model)
@@ -25,6 +26,7 @@ results:
   regression:
     abs: 0.1
   status: meets
+  evidence: companion
 - id: r8.linear.rise_outer
   source: §4.1.1, Eq. (60)
   quantity: position-loop rise time of the redesign, worst joint and inertia (linear model)
@@ -37,6 +39,7 @@ results:
   regression:
     abs: 0.01
   status: meets
+  evidence: companion
 - id: r8.linear.settling_outer
   source: §4.1.1, Eq. (61)
   quantity: position-loop settling time of the redesign, worst joint and inertia (linear model)
@@ -49,6 +52,7 @@ results:
   regression:
     abs: 0.01
   status: meets
+  evidence: companion
 - id: r8.g3.final_error_max
   source: Chapter 8, firmware in the loop
   quantity: 'G3 step of all joints from zero, 4 s: largest final error (redesign)'
@@ -61,6 +65,7 @@ results:
   regression:
     abs: 0.05
   status: meets
+  evidence: companion
 - id: r8.g3.peak_to_peak_max
   source: Chapter 8, firmware in the loop
   quantity: 'G3 step of all joints from zero: largest peak-to-peak over the last second (redesign)'
@@ -73,6 +78,7 @@ results:
   regression:
     abs: 0.05
   status: meets
+  evidence: companion
 - id: r8.random.final_error_max
   source: Chapter 8, firmware in the loop
   quantity: 'random steps in the octant, random inertias: largest final error (redesign)'
@@ -85,6 +91,7 @@ results:
   regression:
     abs: 0.05
   status: meets
+  evidence: companion
 - id: r8.fig6_8.position_error
   source: §6.4, Fig. 6.8 scenario
   quantity: positioning error along the 1-57 deg LSPB, firmware in the loop (redesign)
@@ -97,6 +104,7 @@ results:
   regression:
     abs: 2.0e-05
   status: meets
+  evidence: companion
 - id: r8.tick.worst
   source: Chapter 8, firmware in the loop
   quantity: worst control tick under continuous serial traffic (redesign build)
@@ -109,3 +117,4 @@ results:
   regression:
     abs: 0.5
   status: meets
+  evidence: companion

@@ -370,7 +370,8 @@ def dump_ledger(raw: dict[str, Any]) -> str:
 # The same mechanism for numbers that are not the thesis's: each result has a ``target`` (what
 # our system must achieve, with ``kind: upper-bound`` for "at most") instead of ``thesis``,
 # ``ours`` recorded by the code (MBOT_RECORD_CLAIMS=1), a ``regression`` bound, and a status
-# ``meets`` or ``misses`` (with a note saying why) derived from them.
+# ``meets`` or ``misses`` (with a note saying why) derived from them; their evidence is
+# ``companion`` (a property of this project's own code).
 
 RESULTS_FILE = DATA_DIR / "results.yaml"
 #: A result's status, and the ledger status whose logic it follows.
@@ -447,7 +448,7 @@ def _record_result(result: Claim, value: Any) -> Claim:
         handle.seek(0)
         handle.truncate()
         order = ("id", "source", "quantity", "unit", "kind", "target", "ours", "tolerance",
-                 "regression", "status", "note")
+                 "regression", "status", "evidence", "note")
         results = [{k: e[k] for k in order if k in e} for e in raw["results"]]
         header = {k: v for k, v in raw.items() if k != "results"}
         handle.write(yaml.dump({**header, "results": results}, Dumper=_LedgerDumper,
