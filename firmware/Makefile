@@ -148,6 +148,9 @@ sim-test: sim $(BUILD)/avr_joint_check.elf
 	tests/sim_smoke.sh $(BUILD)
 
 test: all host-test sim-test fuzz
+ifeq ($(CONTROLLER),redesign)
+	$(MAKE) CONTROLLER=thesis host-test sim-test   # the thesis's D1/D2 build stays green too
+endif
 
 clean:
 	rm -rf $(BUILD)
