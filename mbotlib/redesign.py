@@ -16,8 +16,9 @@ The plant of the design is what the firmware's loop really contains, which Chapt
 The design (:func:`design`): a PI velocity controller ``D_1(z) = K (z - z_0) / (z - 1)``
 whose zero cancels the drive's mechanical pole, after an estimate without the low-pass stage
 (its one-sample lag costs the phase the §4.1.1 overshoot needs); a proportional position
-controller ``D_2 = K_p`` at 3.2 ms.  :func:`requirements_table` sets the achieved figures
-beside §4.1.1 (Eq. (53)-(63)); :func:`margins` gives gain, phase and delay margins.
+controller ``D_2 = K_p`` at 3.2 ms on the error in whole sensor counts.  The closed loops
+(:func:`velocity_closed_loop`, :func:`position_closed_loop`) give the figures of §4.1.1
+(Eq. (53)-(63)); :func:`margins` the gain, phase and delay margins of the open ones.
 
 :func:`fixed_point` maps a design to the firmware's integer constants (the Q formats of
 ``firmware/mbot/src/core/coefficients.h``); :func:`write_firmware_header` writes them, for the
@@ -38,7 +39,7 @@ from scipy.linalg import expm
 from . import control
 from .data import scalar
 from .drive import Drive, DriveParameters, identified_parameters
-from .dynamics import mass_matrix
+from .dynamics import mass_matrix, mean_joint_inertia
 from .kinematics import mbot
 
 Array = NDArray[np.float64]
@@ -214,10 +215,9 @@ def count_kick(design: Design) -> float:
 def design(position_gain: float = 100.0, gain: float = 11.0, average: int = 2) -> Design:
     """The redesigned cascade: ``D_1`` a PI controller whose zero is the mechanical pole of the
     drive at its mean joint-2 inertia (``z_0 = exp(-T_sv / τ_m)``), gain ``K``; the estimate the
-    plain first difference averaged over four samples; ``D_2 = K_p``.  The defaults are the
-    values the Chapter 8 notebook shows meet §4.1.1 over every joint's inertia range."""
-    from .dynamics import mean_joint_inertia
-
+    mean of the last ``average`` first differences, no low-pass; ``D_2 = K_p`` on the error in
+    whole counts.  The defaults are the values the Chapter 8 notebook shows meet §4.1.1 over
+    every joint's inertia range."""
     inner, _ = sample_periods()
     tau = drive_for(mean_joint_inertia(2)).without_inductance().tau_m()
     return Design("redesign", gain, math.exp(-inner / tau), 1.0, position_gain,
