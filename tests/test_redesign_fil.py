@@ -7,18 +7,10 @@ import pytest
 
 from mbotlib import redesign
 from mbotlib.controller import fil
-from mbotlib.drive import Drive, identified_parameters
 from mbotlib.kinematics import mbot
 
 PAIRS = 8
 DURATION = 2.5  # simulated [s]: the longest step (90 deg at 7.6 rad/s) and a second of rest
-
-
-def _random_drives(rng):
-    """The identified drive (Table 5.1) with, per joint, an inertia drawn uniformly over that
-    joint's first-octant range (the harness's default is the mean M_22 on every joint)."""
-    p = identified_parameters()
-    return [Drive(p, rng.uniform(*redesign.joint_inertia_range(joint))) for joint in range(1, 7)]
 
 
 @pytest.mark.parametrize("seed", range(PAIRS))
@@ -28,7 +20,7 @@ def test_random_step_settles_within_one_count_without_limit_cycle(seed):
     lower, upper = np.degrees(kin.lower), np.degrees(kin.upper)
     start, target = (np.round(rng.uniform(lower, upper), 3) for _ in range(2))
     result = fil.step_settling(start, target, duration=DURATION, window=1.0,
-                               drives=_random_drives(rng))
+                               drives=[redesign.random_drive(j, rng) for j in range(1, 7)])
     assert np.abs(result.final_error).max() <= 1.0, result
     assert result.peak_to_peak.max() <= 2.0, result
 
