@@ -40,7 +40,7 @@ ARDUINO_S := $(wildcard $(CORE_DIR)/*.S)
 ARDUINO_OBJ := $(patsubst $(CORE_DIR)/%,$(BUILD)/arduino/%.o,$(ARDUINO_C) $(ARDUINO_CPP) $(ARDUINO_S))
 FW_OBJ := $(BUILD)/avr/mbot.ino.o $(patsubst mbot/src/%,$(BUILD)/avr/%.o,$(CORE_SRC) $(HAL_SRC) $(HAL_ASM))
 # The control tick's path is compiled for speed (flash is plentiful; the tick budget is not).
-TICK_SRC := core/robot hal/control_timer hal/spi_bus
+TICK_SRC := core/stepper hal/control_timer hal/spi_bus
 TICK_OBJ := $(patsubst %,$(BUILD)/avr/%.cpp.o,$(TICK_SRC))
 $(TICK_OBJ): AVR_SPEED := -O2
 

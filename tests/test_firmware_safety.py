@@ -37,6 +37,18 @@ def _read_until(port, pattern, timeout=30.0):
     raise AssertionError(f"no {pattern!r} within {timeout} s; received {received[-400:]!r}")
 
 
+def _read_until_quiet(port, quiet=0.5, timeout=30.0):
+    received = b""
+    last = time.monotonic()
+    while time.monotonic() - last < quiet:
+        chunk = port.read(port.in_waiting or 1)
+        if chunk:
+            received += chunk
+            last = time.monotonic()
+        assert time.monotonic() - last < timeout
+    return received.decode("latin-1")
+
+
 def test_a_line_that_lost_bytes_never_runs():
     """Bursts of one-joint moves behind the help text (the firmware is busy writing 700 bytes
     while the 128-byte receive buffer overflows), ended by the lone ';' that MBot.synchronize
@@ -56,9 +68,9 @@ def test_a_line_that_lost_bytes_never_runs():
                 sent[joint].add(value)
                 lines.append(f"G4 a{joint} b{value:.3f};")
             port.write(b"G0;" + "".join(lines).encode() + b";")
-            time.sleep(0.2)
-            port.write(b"G5;")  # the sentinel, sent once the burst has been received
-            text = _read_until(port, r"\[offsets:[^\]]*\]\r\nok\r\n")
+            text = _read_until_quiet(port)
+            port.write(b"G5;")  # the sentinel, sent once the burst has been answered
+            text += _read_until(port, r"\[offsets:[^\]]*\]\r\nok\r\n")
             replies = [line for line in text.split("\r\n") if protocol.is_terminal(line)]
             help_reply, burst_replies, sentinel = replies[0], replies[1:-1], replies[-1]
             assert help_reply == "ok" and sentinel == "ok"
@@ -87,9 +99,11 @@ def _random_motion(rng, steps):
             joint = int(rng.integers(1, 7))
             limit = UPPER[joint - 1] if rng.random() < 0.5 else LOWER[joint - 1]
             script.append(protocol.one_joint_command(joint, limit) + "\n")
-        elif kind == 2:
-            corner = np.where(rng.random(6) < 0.5, LOWER, UPPER)
-            script.append(protocol.segment_command(corner, float(rng.uniform(0.1, 1.0))) + "\n")
+        elif kind == 2:  # some end at a limit, some short of it
+            at_upper = rng.random(6) < 0.5
+            inward = np.where(rng.random(6) < 0.3, 0.0, rng.uniform(0, 10, 6))
+            end = np.where(at_upper, UPPER - inward, LOWER + inward)
+            script.append(protocol.segment_command(end, float(rng.uniform(0.2, 2.0))) + "\n")
         script += [WAIT] * int(rng.integers(1, 12))
     return script
 
@@ -97,8 +111,14 @@ def _random_motion(rng, steps):
 @pytest.mark.parametrize("seed", range(4))
 def test_no_joint_leaves_its_limits(seed):
     rng = np.random.default_rng(100 + seed)
-    run = run_script(_random_motion(rng, 8), quiet_ms=50, trace=True)
-    assert "error" not in run.output
+    script = _random_motion(rng, 8)
+    run = run_script(script, quiet_ms=50, trace=True)
+    replies = run.output.splitlines()
+    commands = [line for line in script if line != WAIT]
+    assert len(replies) == len(commands)
+    for command, reply in zip(commands, replies):  # only a ramp too fast into a limit is refused
+        assert reply == "ok" or (command.startswith("G7") and reply.endswith(" at speed)")), reply
+    assert replies.count("ok") >= len(replies) // 2
     theta = np.degrees(run.trace.theta)
     assert theta.shape[0] > 1000
     over = np.max(theta - UPPER)

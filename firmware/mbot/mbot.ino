@@ -2,7 +2,8 @@
 // on one ATmega328P at 16 MHz.  The protocol and the six cascaded joint loops live in the
 // portable core (src/core, host-tested); src/hal is the thin hardware layer behind it.
 #include "src/core/line_reader.h"
-#include "src/core/robot.h"
+#include "src/core/protocol.h"
+#include "src/core/state.h"
 #include "src/hal/control_timer.h"
 #include "src/hal/eeprom_storage.h"
 #include "src/hal/uart.h"
@@ -17,31 +18,22 @@ class UartOutput : public mbot::Output {
 constexpr uint32_t kBaud = 57600;  // §5.5
 
 EepromStorage storage;
-mbot::Robot robot(storage);
+mbot::State state;
 mbot::LineReader reader;
 UartOutput output;
 
-bool realtime(uint8_t byte) { return robot.realtime(byte); }
+bool realtime(uint8_t byte) { return mbot::protocol::realtime(state, byte); }
 
 }  // namespace
 
 void setup() {
-  robot.begin();
+  mbot::protocol::begin(state, storage);
   uart::begin(kBaud, realtime);
-  control_timer::begin(robot);
+  control_timer::begin(state);
 }
 
 void loop() {
-  for (int16_t c = uart::read(); c != uart::kNothing; c = uart::read()) {
-    if (uart::take_overflow()) {
-      reader.mark_overflow();
-      robot.note_input_overflow();
-    }
-    if (c == uart::kResetMarker) {
-      reader.reset();
-      continue;
-    }
-    mbot::Line line;
-    if (reader.feed(static_cast<uint8_t>(c), line)) robot.handle(line, output);
+  for (int16_t c = uart::read(); c != mbot::ReceiveBuffer::kNothing; c = uart::read()) {
+    mbot::protocol::receive(state, storage, reader, c, output);
   }
 }

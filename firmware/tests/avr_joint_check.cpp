@@ -4,7 +4,7 @@
 #include <avr/io.h>
 #include <string.h>
 
-#include "../mbot/src/core/joint_step.h"
+#include "../mbot/src/hal/joint_step.h"
 
 namespace {
 

@@ -6,7 +6,10 @@
 #include <string>
 
 #include "../mbot/src/core/output.h"
-#include "../mbot/src/core/robot.h"
+#include "../mbot/src/core/protocol.h"
+#include "../mbot/src/core/receive_buffer.h"
+#include "../mbot/src/core/report.h"
+#include "../mbot/src/core/stepper.h"
 #include "../mbot/src/core/sensor_frame.h"
 #include "../mbot/src/core/storage.h"
 
@@ -48,40 +51,51 @@ inline uint16_t counts_of_degrees(double degrees) {
   return static_cast<uint16_t>(static_cast<long>(std::lround(counts)) % 16384);
 }
 
-// Feed a byte string through a LineReader into a Robot, as the firmware main loop does.
+// Feed a byte string through the receive ring and the line reader into the controller, as the
+// receive interrupt and the main loop of the firmware do.
 struct Bench {
   MemoryStorage storage;
-  mbot::Robot robot{storage};
+  mbot::State state;
+  mbot::ReceiveBuffer received;
   mbot::LineReader reader;
   StringOutput out;
 
-  Bench() {
-    robot.begin();
-    // A G7 that finds the queue full waits for the tick: here, run ticks at the held angles.
-    robot.set_wait_hook([](void* self) { static_cast<Bench*>(self)->wait_tick(); }, this);
-  }
+  Bench() { begin(); }
+  void begin() { mbot::protocol::begin(state, storage); }
 
-  uint16_t held_frames[6] = {};  // what the sensors read while a G7 waits
-  void wait_tick() {
-    uint16_t dac[6];
-    robot.tick(held_frames, dac);
+  // The receive interrupt's part: real-time bytes act at once, the others go to the ring.
+  void arrive(uint8_t c) {
+    if (mbot::protocol::realtime(state, c)) {
+      if (c == mbot::kResetByte) received.reset();
+      return;
+    }
+    received.push(c);
   }
-
+  // The main loop's part.
+  void drain() {
+    for (int16_t c = received.pop(); c != mbot::ReceiveBuffer::kNothing; c = received.pop()) {
+      mbot::protocol::receive(state, storage, reader, c, out);
+    }
+  }
   std::string send(const std::string& bytes) {
     for (unsigned char c : bytes) {
-      if (robot.realtime(c)) {
-        if (c == mbot::kResetByte) reader.reset();
-        continue;
-      }
-      mbot::Line line;
-      if (reader.feed(c, line)) robot.handle(line, out);
+      arrive(c);
+      drain();
     }
     return out.take();
   }
 
+  uint16_t tick(const uint16_t frames[6], uint16_t dac[6]) { return mbot::stepper::tick(state, frames, dac); }
+  mbot::Status status() const {
+    mbot::Status s;
+    mbot::report::snapshot(state, s);
+    return s;
+  }
+
   // Run control ticks with every sensor reading the given angles [deg].
+  uint16_t held_frames[6] = {};
   void ticks(int count, const double degrees[6], uint16_t dac[6]) {
     for (int j = 0; j < 6; ++j) held_frames[j] = sensor_frame(counts_of_degrees(degrees[j]));
-    for (int i = 0; i < count; ++i) robot.tick(held_frames, dac);
+    for (int i = 0; i < count; ++i) tick(held_frames, dac);
   }
 };

@@ -170,8 +170,17 @@ class MBot:
 
     def segment(self, angles: Iterable[float], duration: float, more: bool = False) -> None:
         """G7 (extension): queue a linear segment of all six joints to ``angles`` [deg] over
-        ``duration`` [s]; returns once it is queued (the controller's flow control)."""
-        self.command(protocol.segment_command(angles, duration, more))
+        ``duration`` [s]; returns once it is queued.  While the controller's queue is full it
+        answers ``error:16`` at once; the segment is then sent again an outer period later
+        (the controller's flow control)."""
+        line = protocol.segment_command(angles, duration, more)
+        while True:
+            reply = protocol.parse_reply(self.send(line))
+            if reply.error is None:
+                return
+            if reply.error.code != protocol.QUEUE_FULL:
+                raise MBotError(line, reply.error)
+            time.sleep(protocol.OUTER_PERIOD)
 
     def stream(self, t: ArrayLike, q: ArrayLike) -> None:
         """Stream a sampled joint trajectory: from the current targets, through ``q[1:]``

@@ -11,12 +11,18 @@ Extensions of the thesis's protocol, documented as such in the Appendix C notebo
 - the streamed segment ``G7 a..f g<ms> [h1];``: all six joints move linearly to the given angles
   over ``g`` milliseconds (rounded to whole 3.2 ms outer periods), after the segments queued
   before it; ``h1`` announces that another follows (when none comes in time, the status flags a
-  stream underrun).  The reply comes once the segment is queued (eight fit), so that a host
-  streaming a trajectory never overruns the controller;
+  stream underrun).  Eight fit in the queue; a segment that finds it full is answered at once
+  with ``error:16 queue full`` and not queued, and the host sends it again (the main loop never
+  waits, so that the status is always answered).  A segment too fast into a limit to stop at
+  its end within 0.1 degrees of it is refused (``error:9``);
 - three real-time bytes, acted on as they arrive, even in the middle of a line or a motion:
-  ``!`` immediate stop (the joints hold where they are, motion commands are refused),
-  ``~`` resume (motion commands accepted again), Ctrl-X reset (drops the partial line, clears
-  the latched faults and holds the current position).
+  ``!`` immediate stop (the references stop where they are, motion commands are refused),
+  ``~`` resume (motion commands accepted again), Ctrl-X reset (drops the line that was partial
+  when it arrived -- complete commands received before it still run --, clears the latched
+  faults and holds the measured position).
+
+Step moves (G1 to G4) are profiled by the controller (accelerate, cruise, brake) and ``error:9``
+names the joint and the limit: ``error:9 joint limit (joint 4 upper 90.000)``.
 
 This module only encodes and decodes text; :mod:`mbotlib.controller.client` talks to the controller.
 """
@@ -66,14 +72,22 @@ ERRORS: dict[int, ErrorCode] = {e.code: e for e in (
     ErrorCode(8, "value out of range",
               "joint not 1 to 6, |value| >= 1e6, |offset| > 180 deg, "
               "G7 duration not 1.6 ms to 209 s"),
-    ErrorCode(9, "joint limit", "a target outside the joint limits (first octant, §6.1.2)"),
+    ErrorCode(9, "joint limit", "a target outside the joint limits (first octant, §6.1.2), or a "
+                                "segment too fast into a limit to stop there; the reply names "
+                                "the joint and the limit, e.g. `(joint 4 upper 90.000)`"),
     ErrorCode(10, "line too long", "more than 96 bytes before the `;`"),
     ErrorCode(11, "missing ';'", "a command ended by CR or LF instead of `;`"),
     ErrorCode(12, "stopped", "a motion command while the immediate stop is latched (or a G7 "
                              "waiting for queue space when the stream is cancelled)"),
     ErrorCode(13, "sensor fault", "a motion command while a sensor fault is latched"),
     ErrorCode(14, "input overflow", "received bytes of this line were lost"),
+    ErrorCode(15, "limit fault", "a motion command while a joint's limit fault is latched"),
+    ErrorCode(16, "queue full", "a G7 found the eight-segment queue full: nothing was queued, "
+                                "send it again later"),
 )}
+
+#: The reply to a G7 that finds the segment queue full (nothing queued; send it again).
+QUEUE_FULL = 16
 
 #: Bits of the status ``flags`` field.
 FLAGS: dict[int, str] = {
@@ -84,11 +98,13 @@ FLAGS: dict[int, str] = {
     16: "calibration default",
     32: "drive saturated",
     64: "stream underrun",
+    128: "limit fault",
 }
 
-#: The sensor fault that latched, per joint (status ``fault:k1,...,k6``; §5.4).
+#: The fault that latched, per joint (status ``fault:k1,...,k6``): a sensor fault (§5.4), or
+#: the joint beyond its hard limit margin (its drive off).
 SENSOR_FAULT_KINDS: dict[int, str] = {0: "none", 1: "parity error", 2: "error flag",
-                                      3: "no response"}
+                                      3: "no response", 4: "beyond limit"}
 #: The outer period of the controller, the time unit of a streamed segment [s] (Eq. (100)).
 OUTER_PERIOD = 3.2e-3
 
@@ -244,12 +260,13 @@ class Status:
 
     @property
     def fault_detail(self) -> dict[int, str]:
-        """The latched fault of each faulty joint (1..6): parity error, error flag, no response."""
+        """The latched fault of each faulty joint (1..6): parity error, error flag, no response,
+        beyond limit."""
         return {j + 1: SENSOR_FAULT_KINDS[k] for j, k in enumerate(self.fault_kinds) if k}
 
 
 _STATUS = re.compile(r"^<(?P<state>\w+)\|pos:(?P<pos>[^|]+)\|tgt:(?P<tgt>[^|]+)\|vel:(?P<vel>[^|]+)"
-                     r"\|flags:(?P<flags>\d+)\|sensor:(?P<sensor>\d+)\|fault:(?P<fault>[0-3](?:,[0-3]){5})"
+                     r"\|flags:(?P<flags>\d+)\|sensor:(?P<sensor>\d+)\|fault:(?P<fault>[0-4](?:,[0-4]){5})"
                      r"\|link:(?P<link>\d+)\|queue:(?P<queue>\d+)>$")
 
 

@@ -48,7 +48,7 @@ struct LagCompensator {
     return u;
   }
 
-  // The state (public: joint_step.S reads it at the offsets asserted in inner_step.h).
+  // The state (public: joint_step.S reads it at the offsets asserted in hal/joint_step.h).
   int16_t error_ = 0;   // e[k-1]
   int32_t output_ = 0;  // u[k-1]
   uint8_t carry_ = 0;   // the remainder of (1 - z) e[k-1] below Q8

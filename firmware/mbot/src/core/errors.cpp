@@ -20,8 +20,10 @@ const char k11[] MBOT_FLASH = "missing ';'";
 const char k12[] MBOT_FLASH = "stopped";
 const char k13[] MBOT_FLASH = "sensor fault";
 const char k14[] MBOT_FLASH = "input overflow";
-const char* const kMessages[kErrorCount] MBOT_FLASH = {kNone, k1, k2, k3, k4, k5, k6, k7,
-                                                      k8, k9, k10, k11, k12, k13, k14};
+const char k15[] MBOT_FLASH = "limit fault";
+const char k16[] MBOT_FLASH = "queue full";
+const char* const kMessages[kErrorCount] MBOT_FLASH = {kNone, k1, k2, k3, k4, k5, k6, k7, k8,
+                                                      k9, k10, k11, k12, k13, k14, k15, k16};
 }  // namespace
 
 const char* error_message(Error error) {

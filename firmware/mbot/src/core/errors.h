@@ -20,9 +20,19 @@ enum class Error : uint8_t {
   Stopped = 12,           // motion refused while the immediate stop is latched
   SensorFault = 13,       // motion refused while a sensor fault is latched
   InputOverflow = 14,     // bytes of this line were lost (receive buffer overflow)
+  LimitFault = 15,        // motion refused while a joint's limit fault is latched
+  QueueFull = 16,         // a G7 found the segment queue full: nothing queued, retry later
 };
 
-constexpr uint8_t kErrorCount = 15;
+constexpr uint8_t kErrorCount = 17;
+
+// What error:9 names: the joint (0..5), its limit, and whether the target itself is beyond it
+// or the segment runs too fast into it to stop there.
+struct Rejection {
+  uint8_t joint = 0;
+  bool upper = false;
+  bool speed = false;
+};
 
 // The message of an error, in flash (read with mbot_flash_char).
 const char* error_message(Error error);

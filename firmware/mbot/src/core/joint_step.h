@@ -1,11 +1,10 @@
 // One joint of the control tick: the sensor frame checked (§5.4), the velocity estimate of
 // §5.4, on outer-loop ticks Eq. (102) with the feed-forward, then Eq. (101) and the DAC code.
 // JointStep::run is the reference (C++, host-tested against the floating-point equations); on
-// the AVR the tick runs the same arithmetic hand-scheduled in hal/joint_step.S (GCC needs about
-// twice the cycles for the C++), checked bit for bit against this reference on the simulated
-// MCU (tests/avr_joint_check.cpp).
+// the AVR the tick runs the same arithmetic hand-scheduled in hal/joint_step.S (declared, with
+// the layout it relies on, in hal/joint_step.h; GCC needs about twice the cycles for the C++),
+// checked bit for bit against this reference on the simulated MCU (tests/avr_joint_check.cpp).
 #pragma once
-#include <stddef.h>
 #include <stdint.h>
 
 #include "controller.h"
@@ -49,45 +48,5 @@ struct JointStep {
   }
 };
 
-// The layout hal/joint_step.S relies on (AVR: no padding).
-constexpr uint8_t kStepPrevious = 0, kStepLowPass = 2, kStepWindow = 4, kStepSum = 12, kStepNext = 14,
-                  kStepError = 15, kStepOutput = 17, kStepCarry = 21, kStepVelocity = 22,
-                  kStepVelocityReference = 24, kStepOffset = 26, kStepTarget = 30, kStepFeedforward = 34,
-                  kStepSize = 36;
-#ifdef __AVR__
-static_assert(offsetof(JointStep, estimator) + offsetof(VelocityEstimator, previous_) == kStepPrevious &&
-                  offsetof(VelocityEstimator, low_pass_) == kStepLowPass &&
-                  offsetof(VelocityEstimator, window_) == kStepWindow &&
-                  offsetof(VelocityEstimator, sum_) == kStepSum &&
-                  offsetof(VelocityEstimator, next_) == kStepNext &&
-                  offsetof(JointStep, lag) + offsetof(LagCompensator, error_) == kStepError &&
-                  offsetof(JointStep, lag) + offsetof(LagCompensator, output_) == kStepOutput &&
-                  offsetof(JointStep, lag) + offsetof(LagCompensator, carry_) == kStepCarry &&
-                  offsetof(JointStep, velocity) == kStepVelocity &&
-                  offsetof(JointStep, velocity_reference) == kStepVelocityReference &&
-                  offsetof(JointStep, offset) == kStepOffset && offsetof(JointStep, target) == kStepTarget &&
-                  offsetof(JointStep, feedforward) == kStepFeedforward && sizeof(JointStep) == kStepSize,
-              "hal/joint_step.S assumes this layout");
-static_assert(kInnerGainQ3 == 675 && kInnerZeroComplementQ16 == 3139 && kInnerPoleComplementQ23 == 40265 &&
-                  kInnerDeltaLimitQ8 == 16383 && kDriveLimit == 4194176 && kVelocityCountsLimit == 63 &&
-                  kVelocityLowPassShift == 1 && kVelocityAverageShift == 2 && kOuterGainQ16 == 47085 &&
-                  kPositionErrorLimit == 131071 && kSubCountsPerTurn == 4194304,
-              "hal/joint_step.S hard-codes these constants");
-extern "C" uint16_t mbot_joint_step(JointStep* step, uint16_t frame, uint8_t outer);
-// The six sensor frames (PD2..PD7 chip selects, see hal/joint_step.S).
-extern "C" void mbot_read_sensors(uint16_t* frames);
-// All six joints and their DAC words (see hal/joint_step.S): -> bad frames | saturated << 15.
-extern "C" uint16_t mbot_run_joints(JointStep* first, const uint16_t* frames, uint8_t fast, uint8_t outer,
-                                    uint8_t stride);
-#endif
-
-// What the tick runs: the assembly on the AVR, the reference elsewhere.
-inline uint16_t run_joint_step(JointStep& step, uint16_t frame, bool outer) {
-#ifdef __AVR__
-  return mbot_joint_step(&step, frame, outer);
-#else
-  return step.run(frame, outer);
-#endif
-}
 
 }  // namespace mbot

@@ -32,6 +32,14 @@ bool LineReader::feed(uint8_t byte, Line& line) {
     }
     return finish(Error::MissingTerminator, line);
   }
+  if (byte == kBackspace || byte == kDelete) {  // line editing: forget the last byte
+    if (length_ && !too_long_) {
+      --length_;
+      blank_ = true;
+      for (uint8_t i = 0; i < length_; ++i) blank_ &= buffer_[i] == ' ' || buffer_[i] == '\t';
+    }
+    return false;
+  }
   if (byte != ' ' && byte != '\t') blank_ = false;
   if (length_ < kLineCapacity) {
     buffer_[length_++] = static_cast<char>(byte);

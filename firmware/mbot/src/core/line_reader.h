@@ -15,12 +15,17 @@ struct Line {
 
 // CR and LF between commands are ignored; a non-blank command cut short by CR/LF is
 // answered with MissingTerminator.  Bytes beyond kLineCapacity are dropped and the
-// command is answered with LineTooLong when its ';' (or CR/LF) arrives.
+// command is answered with LineTooLong when its ';' (or CR/LF) arrives.  Backspace (BS or
+// DEL) removes the last byte of the command in progress (there is no echo: the terminal
+// shows what was typed, the firmware what is left).
+constexpr uint8_t kBackspace = 0x08;
+constexpr uint8_t kDelete = 0x7f;
 class LineReader {
  public:
   // Feed one byte; returns true when a command is complete, and fills `line`.
   bool feed(uint8_t byte, Line& line);
-  // Bytes of the command in progress were lost before reaching the reader.
+  // Bytes of the command in progress were lost before reaching the reader: it answers
+  // InputOverflow, whatever else it contains.
   void mark_overflow() { overflow_ = true; }
   // Forget the command in progress (the reset byte).
   void reset();

@@ -45,7 +45,7 @@ struct VelocityEstimator {
     return sum_;
   }
 
-  // The state (public: joint_step.S reads it at the offsets asserted in inner_step.h).
+  // The state (public: joint_step.S reads it at the offsets asserted in hal/joint_step.h).
   uint16_t previous_ = 0;
   int16_t low_pass_ = 0;
   int16_t window_[kVelocityAverageLength] = {};  // y / 4

@@ -4,17 +4,19 @@
 #include <avr/io.h>
 
 #include "../core/coefficients.h"
+#include "../core/stepper.h"
 #include "board.h"
+#include "joint_step.h"
 #include "spi_bus.h"
 
 namespace control_timer {
 
 namespace {
-mbot::Robot* controlled = nullptr;
+mbot::State* controlled = nullptr;
 }  // namespace
 
-void begin(mbot::Robot& robot) {
-  controlled = &robot;
+void begin(mbot::State& state) {
+  controlled = &state;
   PORTB &= static_cast<uint8_t>(~(_BV(board::kProbeBit) | _BV(board::kOuterProbeBit)));
   DDRB |= _BV(board::kProbeBit) | _BV(board::kOuterProbeBit);
   PORTC &= static_cast<uint8_t>(~(_BV(board::kEntryProbeBit) | _BV(board::kStreamProbeBit)));
@@ -34,7 +36,7 @@ void begin(mbot::Robot& robot) {
 ISR(TIMER1_COMPA_vect) {
   using namespace control_timer;
   PORTC |= _BV(board::kEntryProbeBit);
-  if (TCNT1 >= kSyncCycles - 16) controlled->note_tick_overrun();
+  if (TCNT1 >= kSyncCycles - 16) controlled->tick_overrun = 1;
   // Wait until 16 cycles before the sampling instant (this loop takes 8 cycles a turn, so it
   // leaves 0 .. 7 cycles late), then take the remaining 0 .. 7 off exactly: a jump into a run
   // of 7 NOPs, as far in as TCNT1 shows the loop to have overshot.  From here on the tick's
@@ -58,21 +60,21 @@ ISR(TIMER1_COMPA_vect) {
       : "r24", "r30", "r31");
   PORTB |= _BV(board::kProbeBit);
   PORTC &= static_cast<uint8_t>(~_BV(board::kEntryProbeBit));
-  if (controlled->outer_due()) PORTB |= _BV(board::kOuterProbeBit);
+  if (controlled->phase == 0 && controlled->initialized) PORTB |= _BV(board::kOuterProbeBit);
   uint16_t frames[mbot::kJoints];
   mbot::mbot_read_sensors(frames);  // (hal/joint_step.S; board.h: PD2..PD7)
-  mbot::Robot& robot = *controlled;
-  robot.begin_tick();
-  if (robot.streaming()) {
+  mbot::State& state = *controlled;
+  mbot::stepper::begin_tick(state);
+  if (state.running) {
     PORTC |= _BV(board::kStreamProbeBit);
   } else {
     PORTC &= static_cast<uint8_t>(~_BV(board::kStreamProbeBit));
   }
   // The six joints, each DAC word written while the next joint is computed (joint_step.S).
-  const uint16_t result = mbot::mbot_run_joints(robot.first_step(), frames, robot.fast_mask(),
-                                                robot.outer_mask(), mbot::Robot::kJointStride);
-  robot.after_joints(frames, static_cast<uint8_t>(result), (result & 0x8000u) != 0);
-  const uint8_t bad = robot.end_tick();
+  const uint16_t result = mbot::mbot_run_joints(&state.joint[0].step, frames, state.fast, state.outer,
+                                                mbot::kJointStride);
+  mbot::stepper::after_joints(state, frames, static_cast<uint8_t>(result), (result & 0x8000u) != 0);
+  const uint8_t bad = mbot::stepper::end_tick(state);
   if (bad) {  // §5.4: "if there are transmission errors, the sensor connection needs to reset"
     for (uint8_t j = 0; j < mbot::kJoints; ++j) {
       if (bad & (1u << j)) spi_bus::reset_sensor(j);

@@ -9,7 +9,7 @@
 // 350 us of input); a tick that enters after its sampling instant is reported as an overrun.
 // Arduino's Timer0 interrupt (millis) is switched off: nothing here uses it.
 #pragma once
-#include "../core/robot.h"
+#include "../core/state.h"
 
 namespace control_timer {
 
@@ -18,6 +18,6 @@ namespace control_timer {
 // interrupt's own entry and prologue (about 70) must fit, with a margin.
 constexpr uint16_t kSyncCycles = 512;
 
-void begin(mbot::Robot& robot);
+void begin(mbot::State& state);
 
 }  // namespace control_timer

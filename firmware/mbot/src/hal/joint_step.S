@@ -4,7 +4,7 @@
 ; JointStep::run (core/joint_step.h) -- the frame check and the velocity estimate of §5.4, when
 ; `outer` Eq. (102) with the feed-forward, Eq. (101) in fixed point, the DAC code -- in about
 ; half the cycles GCC needs for the C++.  The layout and constants it relies on are
-; static_asserted in joint_step.h; tests/avr_joint_check.cpp compares it with the C++ bit for
+; static_asserted in hal/joint_step.h; tests/avr_joint_check.cpp compares it with the C++ bit for
 ; bit on the simulated MCU.
 ;
 ; avr-gcc ABI: step in r25:r24, frame in r23:r22, outer in r20, result in r25:r24; r18-r27,

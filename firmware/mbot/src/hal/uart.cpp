@@ -3,27 +3,17 @@
 #include <avr/interrupt.h>
 #include <avr/io.h>
 
+#include "../core/mbot_config.h"
+
 namespace uart {
 
 namespace {
 
-constexpr uint8_t kSize = 128;  // power of two
-volatile uint8_t rx_buffer[kSize];
-volatile uint8_t rx_head = 0, rx_tail = 0;
-volatile uint8_t tx_buffer[kSize];
+constexpr uint8_t kTxSize = 64;  // power of two
+mbot::ReceiveBuffer received;
+volatile uint8_t tx_buffer[kTxSize];
 volatile uint8_t tx_head = 0, tx_tail = 0;
-volatile bool overflow = false;
 RealtimeHook realtime_hook = nullptr;
-
-void rx_push(uint8_t byte) {
-  const uint8_t next = (rx_head + 1) & (kSize - 1);
-  if (next == rx_tail) {
-    overflow = true;
-    return;
-  }
-  rx_buffer[rx_head] = byte;
-  rx_head = next;
-}
 
 }  // namespace
 
@@ -37,24 +27,10 @@ void begin(uint32_t baud, RealtimeHook hook) {
   UCSR0B = _BV(RXEN0) | _BV(TXEN0) | _BV(RXCIE0);
 }
 
-int16_t read() {
-  if (rx_head == rx_tail) return kNothing;
-  const uint8_t byte = rx_buffer[rx_tail];
-  rx_tail = (rx_tail + 1) & (kSize - 1);
-  return byte;
-}
-
-bool take_overflow() {
-  const uint8_t sreg = SREG;
-  cli();
-  const bool lost = overflow;
-  overflow = false;
-  SREG = sreg;
-  return lost;
-}
+int16_t read() { return received.pop(); }
 
 void write(uint8_t byte) {
-  const uint8_t next = (tx_head + 1) & (kSize - 1);
+  const uint8_t next = (tx_head + 1) & (kTxSize - 1);
   while (next == tx_tail) {
   }
   tx_buffer[tx_head] = byte;
@@ -67,15 +43,16 @@ void write(uint8_t byte) {
 ISR(USART_RX_vect) {
   const uint8_t status = UCSR0A;
   const uint8_t byte = UDR0;
-  if (status & (_BV(DOR0) | _BV(FE0))) uart::overflow = true;
-  if (uart::realtime_hook && uart::realtime_hook(byte)) {
-    if (byte == uart::kResetMarker) {  // drop everything pending, and tell the main loop
-      uart::rx_tail = uart::rx_head;
-      uart::rx_push(byte);
-    }
+  if (status & _BV(DOR0)) uart::received.lose();  // the USART lost bytes before this one
+  if (status & _BV(FE0)) {                        // this one arrived damaged
+    uart::received.lose();
     return;
   }
-  uart::rx_push(byte);
+  if (uart::realtime_hook && uart::realtime_hook(byte)) {
+    if (byte == mbot::kResetByte) uart::received.reset();
+    return;
+  }
+  uart::received.push(byte);
 }
 
 ISR(USART_UDRE_vect) {
@@ -84,5 +61,5 @@ ISR(USART_UDRE_vect) {
     return;
   }
   UDR0 = uart::tx_buffer[uart::tx_tail];
-  uart::tx_tail = (uart::tx_tail + 1) & (uart::kSize - 1);
+  uart::tx_tail = (uart::tx_tail + 1) & (uart::kTxSize - 1);
 }

@@ -1,18 +1,22 @@
 // Interrupt-driven UART0.  The receive interrupt hands every byte to a real-time hook first,
-// so that the immediate stop acts while the main loop is busy (e.g. writing a long reply).
+// so that the immediate stop acts while the main loop is busy (e.g. writing a long reply); the
+// other bytes go to the receive ring, which marks where bytes were lost and where the reset
+// byte arrived (core/receive_buffer.h).
 #pragma once
 #include <stdint.h>
+
+#include "../core/receive_buffer.h"
 
 namespace uart {
 
 using RealtimeHook = bool (*)(uint8_t byte);  // true: the byte was consumed
 
-constexpr int16_t kNothing = -1;
-constexpr int16_t kResetMarker = 0x18;  // the reset byte flushed the buffer: drop the line
-
 void begin(uint32_t baud, RealtimeHook hook);
-int16_t read();            // next received byte, kResetMarker, or kNothing
-bool take_overflow();      // bytes were lost since the last call
-void write(uint8_t byte);  // blocks while the transmit buffer is full
+// The next received byte with its marks (ReceiveBuffer::kLostBefore, kResetBefore), or
+// ReceiveBuffer::kNothing.
+int16_t read();
+// Queue a byte for sending; waits while the transmit ring is full (a reply goes out at the line
+// rate: at most the help text's 130 ms; the real-time bytes act in the interrupt meanwhile).
+void write(uint8_t byte);
 
 }  // namespace uart

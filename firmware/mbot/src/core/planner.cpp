@@ -1,0 +1,234 @@
+#include "planner.h"
+
+#include <math.h>
+
+#include "critical.h"
+
+namespace mbot {
+namespace planner {
+
+namespace {
+
+int32_t clamp32(int32_t value, int32_t low, int32_t high) {
+  return value < low ? low : (value > high ? high : value);
+}
+
+Error check_target(const State& s, uint8_t joint, int32_t mdeg, Rejection& why) {
+  if (s.limits.allows(joint, mdeg)) return Error::None;
+  why.joint = joint;
+  why.upper = mdeg > s.limits.upper_mdeg[joint];
+  why.speed = false;
+  return Error::JointLimit;
+}
+
+// Motion is refused while a fault or the stop is latched (checked with the tick excluded).
+Error motion_refused(const State& s) {
+  if (s.sensor_faults) return Error::SensorFault;
+  if (s.limit_faults) return Error::LimitFault;
+  if (s.stop_latched) return Error::Stopped;
+  return Error::None;
+}
+
+
+// A reference step (Q8 sub-counts per outer period) as a speed [mdeg/s]: x 5625/65536 x 312.5.
+uint32_t speed_mdeg_s(int32_t step) {
+  uint32_t counts = static_cast<uint32_t>(step < 0 ? -step : step) >> 8;
+  if (counts > 100000) counts = 100000;  // (beyond any drive; keeps the product in 32 bits)
+  return (counts * 27465u) >> 10;
+}
+
+// The speed of joint j at the end of a segment.
+int32_t final_step(const Segment& segment, uint8_t j) {
+  return segment.step[j] + (segment.accelerates ? int32_t(segment.ticks - 1) * segment.accel[j] : 0);
+}
+
+void fill_linear(Segment& slot, uint8_t j, int32_t start, int32_t end, uint16_t ticks) {
+  slot.end[j] = end;
+  slot.step[j] = (end - start) * 256 / static_cast<int32_t>(ticks);  // |end - start| < 2^22
+  slot.accel[j] = 0;
+  // per outer period -> per inner period, rounded; bounded (the drive's top speed)
+  slot.feedforward[j] =
+      static_cast<int16_t>(clamp32((slot.step[j] + 512) >> 10, -kFeedforwardLimit, kFeedforwardLimit));
+}
+
+}  // namespace
+
+int32_t stopping_overshoot_mdeg(uint32_t speed) {
+  // 0.3 deg per rad/s + 0.2 deg per (rad/s)^2; speed in mdeg/s (57296 per rad/s).
+  if (speed > 1000000) speed = 1000000;
+  const uint32_t root = speed / 4050;  // (0.2 deg / (rad/s)^2 = 1 mdeg / (4050 mdeg/s)^2)
+  return static_cast<int32_t>(speed / 191 + root * root);
+}
+
+void cancel(State& s) {
+  for (Joint& joint : s.joint) joint.step.feedforward = 0;
+  s.tail = s.head;
+  s.running = s.finishing = false;
+  s.epoch = static_cast<uint8_t>(s.epoch + 1);
+}
+
+Error move(State& s, const int32_t* targets_mdeg, uint8_t first, uint8_t count, Rejection& why) {
+  for (uint8_t i = 0; i < count; ++i) {
+    const Error error = check_target(s, static_cast<uint8_t>(first + i), targets_mdeg[i], why);
+    if (error != Error::None) return error;
+  }
+  int32_t start[kJoints], end[kJoints], commanded[kJoints];
+  uint8_t before, epoch;
+  {
+    // The move starts where the references are now.  It replaces a streamed trajectory (the
+    // other joints stop there too) and adds to a step move in progress (the other joints keep
+    // their targets).  (Short: it delays the tick's entry, which the spin absorbs.)
+    CriticalSection guard;
+    const Error refused = motion_refused(s);
+    if (refused != Error::None) return refused;
+    before = s.epoch;
+    cancel(s);
+    for (uint8_t j = 0; j < kJoints; ++j) start[j] = s.joint[j].step.target_sub_counts();
+    epoch = s.epoch;
+  }
+  const bool after_move = s.planned_move && before == s.planned_epoch;  // (the main loop's own)
+  for (uint8_t j = 0; j < kJoints; ++j) {
+    end[j] = after_move ? s.stream_end[j] : start[j];
+    commanded[j] = after_move ? s.commanded[j] : start[j];
+  }
+  int32_t farthest = 0;
+  for (uint8_t j = 0; j < kJoints; ++j) {
+    if (j >= first && j < first + count) {
+      commanded[j] = mdeg_to_sub_counts(targets_mdeg[j - first]);
+      end[j] = aim(s.joint[j], commanded[j]);
+    }
+    const int32_t distance = end[j] - start[j];
+    if (distance > farthest) farthest = distance;
+    if (-distance > farthest) farthest = -distance;
+  }
+  // The profile of the farthest joint: n_ramp periods of constant acceleration a (reaching
+  // a n_ramp <= kMoveSpeed), n_cruise periods at that speed, n_ramp braking; distance
+  // a n_ramp (n_ramp + n_cruise).  Every joint runs the same profile scaled to its distance.
+  const float distance = static_cast<float>(farthest);
+  uint16_t ramp = static_cast<uint16_t>(ceilf(kMoveSpeed / kMoveAccel));
+  uint16_t cruise = 0;
+  if (distance < kMoveAccel * ramp * ramp) {
+    ramp = static_cast<uint16_t>(ceilf(sqrtf(distance / kMoveAccel)));
+  } else {
+    cruise = static_cast<uint16_t>(ceilf(distance / (kMoveAccel * ramp) - ramp));
+  }
+  if (ramp == 0) ramp = 1;
+  const float per_distance = 256.0f / (static_cast<float>(ramp) * (ramp + cruise));  // -> Q8
+  Segment* slot[3];
+  for (uint8_t k = 0; k < 3; ++k) slot[k] = &s.queue[(s.head + k) & kQueueMask];
+  for (uint8_t j = 0; j < kJoints; ++j) {
+    const int32_t distance_j = end[j] - start[j];
+    // a in Q8, toward zero: the profile ends short of the target by < 0.01 deg, never past it
+    const int16_t accel = static_cast<int16_t>(static_cast<float>(distance_j) * per_distance);
+    const int32_t ramp_q8 = int32_t(accel) * ramp * ramp / 2;  // one ramp's distance, Q8
+    const int32_t ramp_distance = (ramp_q8 + (ramp_q8 >= 0 ? 128 : -128)) / 256;
+    const int32_t speed_q8 = int32_t(accel) * ramp;
+    Segment& up = *slot[0];
+    up.end[j] = start[j] + ramp_distance;
+    up.step[j] = accel / 2;  // a / 2: the samples are those of a n^2 / 2
+    up.accel[j] = accel;
+    up.feedforward[j] = 0;  // (the ramps are followed by Eq. (102) alone: never ahead of them)
+    Segment& down = *slot[cruise ? 2 : 1];
+    down.end[j] = end[j];
+    down.step[j] = speed_q8 - accel / 2;
+    down.accel[j] = static_cast<int16_t>(-accel);
+    down.feedforward[j] = 0;
+    if (cruise) fill_linear(*slot[1], j, up.end[j], end[j] - ramp_distance, cruise);
+  }
+  const uint8_t segments = cruise ? 3 : 2;
+  for (uint8_t k = 0; k < segments; ++k) {
+    slot[k]->ticks = (k == 1 && cruise) ? cruise : ramp;
+    slot[k]->more = k + 1 < segments;
+    slot[k]->accelerates = !(k == 1 && cruise);
+  }
+  {
+    CriticalSection guard;
+    const Error refused = motion_refused(s);
+    if (refused != Error::None) return refused;
+    if (s.epoch != epoch) return Error::Stopped;  // the tick discarded the stream meanwhile
+    if (farthest) s.head = static_cast<uint8_t>(s.head + segments);
+  }
+  // (If the tick discards the stream from here on, the epochs differ: the next plan starts
+  // from the references.)
+  for (uint8_t j = 0; j < kJoints; ++j) {
+    s.stream_end[j] = end[j];
+    s.commanded[j] = commanded[j];
+  }
+  s.planned_epoch = epoch;
+  s.planned_move = true;
+  return Error::None;
+}
+
+Error queue_segment(State& s, const int32_t* end_mdeg, int32_t duration_millis, bool more,
+                    Rejection& why) {
+  for (uint8_t j = 0; j < kJoints; ++j) {
+    const Error error = check_target(s, j, end_mdeg[j], why);
+    if (error != Error::None) return error;
+  }
+  // duration [ms] in thousandths -> outer periods (3.2 ms), rounded, 1 .. 65535
+  if (duration_millis < 0) return Error::ValueOutOfRange;
+  const uint32_t ticks = (static_cast<uint32_t>(duration_millis) + kOuterPeriodUs / 2) / kOuterPeriodUs;
+  if (ticks < 1 || ticks > 65535) return Error::ValueOutOfRange;
+  // Where it starts: the end of the last segment queued, or, once the tick has discarded the
+  // stream (stop, fault, reset) or before anything was planned, the references.
+  int32_t start[kJoints];
+  uint8_t epoch;
+  bool active;
+  {
+    CriticalSection guard;
+    if (static_cast<uint8_t>(s.head - s.tail) >= kSegmentQueueLength) return Error::QueueFull;
+    epoch = s.epoch;
+    active = s.running || s.head != s.tail;
+    if (epoch != s.planned_epoch) {
+      for (uint8_t j = 0; j < kJoints; ++j) start[j] = s.joint[j].step.target_sub_counts();
+    }
+  }
+  if (epoch == s.planned_epoch) {
+    for (uint8_t j = 0; j < kJoints; ++j) start[j] = s.stream_end[j];
+  }
+  Segment& slot = s.queue[s.head & kQueueMask];  // not visible to the tick until published
+  const Segment& previous = s.queue[(s.head - 1) & kQueueMask];
+  for (uint8_t j = 0; j < kJoints; ++j) {
+    fill_linear(slot, j, start[j], aim(s.joint[j], mdeg_to_sub_counts(end_mdeg[j])), ticks);
+  }
+  slot.ticks = static_cast<uint16_t>(ticks);
+  slot.more = more;
+  slot.accelerates = false;
+  // The velocity envelope: stopped at its end, no joint may run past its limit (+ 0.1 deg).
+  for (uint8_t j = 0; j < kJoints; ++j) {
+    const int32_t step = slot.step[j];
+    if (step == 0) continue;
+    uint32_t speed = speed_mdeg_s(step);
+    const int32_t before = active ? final_step(previous, j) : 0;  // the joint may still run at that
+    if ((before > 0) == (step > 0) && speed_mdeg_s(before) > speed) speed = speed_mdeg_s(before);
+    const int32_t overshoot = stopping_overshoot_mdeg(speed);
+    const bool upper = step > 0;
+    const int32_t end = sub_counts_to_mdeg(slot.end[j]);
+    const int32_t room = upper ? s.limits.upper_mdeg[j] - end : end - s.limits.lower_mdeg[j];
+    if (overshoot > room + 80) {
+      why.joint = j;
+      why.upper = upper;
+      why.speed = true;
+      return Error::JointLimit;
+    }
+  }
+  int32_t commanded[kJoints];  // (converted before the critical section: divisions are slow)
+  for (uint8_t j = 0; j < kJoints; ++j) commanded[j] = mdeg_to_sub_counts(end_mdeg[j]);
+  {
+    CriticalSection guard;
+    const Error refused = motion_refused(s);
+    if (refused != Error::None) return refused;
+    if (s.epoch != epoch) return Error::Stopped;  // discarded while it was being planned
+    s.head = static_cast<uint8_t>(s.head + 1);
+  }
+  for (uint8_t j = 0; j < kJoints; ++j) {
+    s.stream_end[j] = slot.end[j];
+    s.commanded[j] = commanded[j];
+  }
+  s.planned_epoch = epoch;
+  s.planned_move = false;
+  return Error::None;
+}
+
+}  // namespace planner
+}  // namespace mbot

@@ -1,0 +1,111 @@
+#include "stepper.h"
+
+namespace mbot {
+namespace stepper {
+
+void discard_stream(State& s) {
+  for (Joint& joint : s.joint) joint.step.feedforward = 0;
+  s.tail = s.head;
+  s.running = s.finishing = false;
+  s.epoch = static_cast<uint8_t>(s.epoch + 1);
+}
+
+void set_limit_window(Joint& joint) {
+  // position(counts) in [lower - margin, upper + margin] <=> counts - low in [0, span] modulo
+  // one turn, with low = ceil((lower - margin + offset) / 256) and the top likewise floored.
+  const int32_t low = joint.lower - kHardLimitMarginSub + joint.step.offset;
+  const int32_t high = joint.upper + kHardLimitMarginSub + joint.step.offset;
+  const int32_t low_counts = (low + kSubCountsPerCount - 1) >> 8;  // (floor division: >> 8)
+  const int32_t high_counts = high >> 8;
+  joint.limit_low_counts = static_cast<uint16_t>(low_counts & (kSensorCounts - 1));
+  joint.limit_span_counts = static_cast<uint16_t>(high_counts - low_counts);
+}
+
+void acquire(State& s) {
+  // No motion without a command: the reference is where each joint is (inside its limits or
+  // not; beyond the hard margin the limit fault switches its drive off and the others hold).
+  for (Joint& joint : s.joint) {
+    joint.step.target = joint.step.position() * 256;
+    joint.step.feedforward = 0;
+  }
+  for (uint8_t j = 0, bit = 1; j < kJoints; ++j, bit <<= 1) {
+    if (!(s.sensor_faults & bit)) {
+      s.fast |= bit;  // (acquiring: no joint ran its loops; check every healthy one)
+      check_limit(s, j, bit);
+    }
+  }
+  discard_stream(s);
+  s.phase = 0;
+  s.freeze_request = 0;
+  s.initialized = true;
+}
+
+void step_stream(State& s) {
+  // The reference of sample k of a segment is start + step_0 + ... + step_(k-1), step_i =
+  // step_0 + i accel: sample 0 when the segment begins, one step more every outer period
+  // after, and its end exactly once it is done.
+  if (s.finishing) {  // the last sample was used for a whole outer period: now the end
+    const Segment& done = s.queue[s.tail & kQueueMask];
+    for (uint8_t j = 0; j < kJoints; ++j) {
+      s.joint[j].step.target = done.end[j] * 256;
+      s.joint[j].step.feedforward = 0;
+    }
+    if (done.more && static_cast<uint8_t>(s.tail + 1) == s.head) s.flags |= kFlagStreamUnderrun;
+    s.tail = static_cast<uint8_t>(s.tail + 1);
+    s.running = s.finishing = false;
+  }
+  if (!s.running) {
+    if (s.tail == s.head) return;
+    const Segment& next = s.queue[s.tail & kQueueMask];  // starts at the previous end (or hold)
+    for (uint8_t j = 0; j < kJoints; ++j) {
+      s.stream_step[j] = next.step[j];
+      s.joint[j].step.feedforward = next.feedforward[j];
+    }
+    s.remaining = next.ticks;
+    s.running = true;
+  } else {
+    const Segment& segment = s.queue[s.tail & kQueueMask];
+    if (segment.accelerates) {
+      for (uint8_t j = 0; j < kJoints; ++j) {
+        s.joint[j].step.target += s.stream_step[j];
+        s.stream_step[j] += segment.accel[j];
+      }
+    } else {
+      for (uint8_t j = 0; j < kJoints; ++j) s.joint[j].step.target += s.stream_step[j];
+    }
+  }
+  s.finishing = --s.remaining == 0;
+}
+
+__attribute__((noinline)) uint16_t tick_joint_rarely(State& s, uint8_t j, uint16_t frame) {
+  Joint& joint = s.joint[j];
+  const SensorStatus status = frame_status(frame);
+  if (status == SensorStatus::Ok) {
+    // Acquiring: the estimate starts here.  Faulted: the reading is still shown in the status
+    // (the estimator's last reading is the joint's position), but the drive stays off.
+    joint.step.estimator.reset(frame_counts(frame));
+  } else {
+    s.bad |= static_cast<uint8_t>(1u << j);
+    if (joint.fault == JointFault::None) joint.fault = static_cast<JointFault>(status);
+  }
+  joint.step.lag.reset();  // never drive on stale data: off until a reset
+  joint.step.velocity = joint.step.velocity_reference = 0;
+  return kDacMidScale;
+}
+
+void run_rare_joints(State& s, const uint16_t frames[kJoints]) {
+  const uint8_t bad = s.bad;  // (tick_joint_rarely records the bad frames again)
+  s.bad = 0;
+  for (uint8_t j = 0, bit = 1; j < kJoints; ++j, bit <<= 1) {
+    if (!(s.fast & bit) || (bad & bit)) tick_joint_rarely(s, j, frames[j]);
+  }
+}
+
+uint8_t tick(State& s, const uint16_t frames[kJoints], uint16_t dac[kJoints]) {
+  begin_tick(s);
+  for (uint8_t j = 0, bit = 1; j < kJoints; ++j, bit <<= 1) dac[j] = tick_joint(s, j, bit, frames[j]);
+  return end_tick(s);
+}
+
+}  // namespace stepper
+}  // namespace mbot

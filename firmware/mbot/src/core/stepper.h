@@ -1,0 +1,123 @@
+// The control tick (grbl's stepper.c): every kInnerPeriodUs, in the timer interrupt, the six
+// joints' loops, the streamed reference, and the fault latches (sensor faults of §5.4, and a
+// joint beyond its hard limit margin).
+//
+// begin_tick(), then tick_joint() for each joint in order (sensor frame in, DAC code out, so
+// that the caller can write each code while the next joint is computed), then end_tick(), which
+// returns the joints whose frame was bad (bit j), whose sensor link the caller resets (§5.4).
+// tick() does all three.  The AVR tick runs the joints in hal/joint_step.S instead of
+// tick_joint(): begin_tick(), the assembly on state.joint[0].step with fast and outer, then
+// after_joints() with its result (the rare cases, in C++), then end_tick().
+#pragma once
+#include <stdint.h>
+
+#include "state.h"
+
+namespace mbot {
+namespace stepper {
+
+uint16_t tick_joint_rarely(State& s, uint8_t j, uint16_t frame);  // boot, reset, faults
+void run_rare_joints(State& s, const uint16_t frames[kJoints]);   // those of after_joints()
+void step_stream(State& s);  // start of an outer period: the streamed reference
+void acquire(State& s);       // boot or reset: hold the measured positions, check the limits
+// The window of raw sensor counts that check_limit() accepts, for the joint's offset (main
+// loop, in a critical section, whenever the offset changes).
+void set_limit_window(Joint& joint);
+void discard_stream(State& s);  // stop where the reference is: no segment, no feed-forward
+
+// (Inline: they run once per tick, in the timer interrupt.)
+
+// Latch a limit fault on joint j (bit = 1 << j) if its last reading is beyond the hard margin
+// (16-bit arithmetic on the raw counts: a dozen cycles).
+inline void check_limit(State& s, uint8_t j, uint8_t bit) {
+  if (!(s.fast & bit)) return;
+  Joint& joint = s.joint[j];
+  const uint16_t inside = static_cast<uint16_t>(joint.step.estimator.previous_ - joint.limit_low_counts) &
+                          (kSensorCounts - 1);
+  if (inside > joint.limit_span_counts) {
+    s.limit_faults |= bit;
+    if (joint.fault == JointFault::None) joint.fault = JointFault::Limit;
+  }
+}
+
+inline void begin_tick(State& s) {
+  if (s.reset_request) {
+    s.reset_request = 0;
+    s.flags &= kFlagCalibrationDefault;
+    s.sensor_faults = s.limit_faults = 0;
+    for (Joint& joint : s.joint) joint.fault = JointFault::None;
+    s.input_overflow = 0;
+    s.tick_overrun = 0;
+    s.initialized = false;
+  }
+  s.bad = 0;
+  s.saturated = false;
+  if (!s.initialized) {  // boot or reset: acquire the positions, drives off for this tick
+    s.acquiring = true;
+    s.fast = s.outer = 0;
+    return;
+  }
+  s.acquiring = false;
+  s.fast = static_cast<uint8_t>(~s.faults() & ((1u << kJoints) - 1));
+  // Joints 1-2 run Eq. (102) at phase 0, 3-4 at 1, 5-6 at 2; the streamed reference steps at
+  // phase 3, before all of them.
+  static const uint8_t kOuterMasks[kOuterDivider] = {0x03, 0x0C, 0x30, 0x00};
+  s.outer = kOuterMasks[s.phase];
+  if (s.phase == kOuterDivider - 1) step_stream(s);
+}
+
+// (`bit` is 1 << joint, which the caller's loop keeps.)
+inline uint16_t tick_joint(State& s, uint8_t joint, uint8_t bit, uint16_t frame) {
+  if (s.fast & bit) {
+    const uint16_t code = s.joint[joint].step.run(frame, s.outer & bit);
+    if (code != kBadFrame) {
+      if (code & 0x8000u) s.saturated = true;
+      return code & 0x0FFFu;
+    }
+  }
+  return tick_joint_rarely(s, joint, frame);
+}
+
+inline void after_joints(State& s, const uint16_t frames[kJoints], uint8_t bad, bool saturated) {
+  s.saturated = saturated;
+  s.bad = bad;
+  if ((~s.fast | bad) & ((1u << kJoints) - 1)) run_rare_joints(s, frames);
+}
+
+inline uint8_t end_tick(State& s) {
+  const uint8_t faults_before = s.faults();
+  s.sensor_faults |= s.bad;
+  s.sensor_link = s.bad;
+  if (s.acquiring) {
+    acquire(s);
+  } else {
+    // (a faulted joint is not driven and not checked)
+    // the two joints of this tick's outer loops: each joint every 3.2 ms (constant indices:
+    // the AVR addresses each joint directly)
+    switch (s.phase) {
+      case 0: check_limit(s, 0, 0x01); check_limit(s, 1, 0x02); break;
+      case 1: check_limit(s, 2, 0x04); check_limit(s, 3, 0x08); break;
+      case 2: check_limit(s, 4, 0x10); check_limit(s, 5, 0x20); break;
+      default: break;
+    }
+    // The immediate stop, or a new fault (that joint's drive is off): the others stop where
+    // their reference is.
+    if (s.freeze_request || s.faults() != faults_before) {
+      s.freeze_request = 0;
+      discard_stream(s);
+    }
+    s.phase = static_cast<uint8_t>(s.phase + 1 == kOuterDivider ? 0 : s.phase + 1);
+  }
+  uint8_t flags = static_cast<uint8_t>(s.flags & ~(kFlagSaturated | kFlagSensorFault | kFlagLimitFault));
+  if (s.saturated) flags |= kFlagSaturated;
+  if (s.sensor_faults) flags |= kFlagSensorFault;
+  if (s.limit_faults) flags |= kFlagLimitFault;
+  s.flags = flags;
+  s.tick_count = static_cast<uint8_t>(s.tick_count + 1);
+  return s.bad;
+}
+
+uint8_t tick(State& s, const uint16_t frames[kJoints], uint16_t dac[kJoints]);
+
+}  // namespace stepper
+}  // namespace mbot

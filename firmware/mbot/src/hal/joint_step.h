@@ -1,0 +1,41 @@
+// The six joints' step of the control tick in assembly (joint_step.S): exactly the arithmetic
+// of mbot::JointStep::run (core/joint_step.h), hand-scheduled, on the state layout below.
+#pragma once
+#include <stddef.h>
+#include <stdint.h>
+
+#include "../core/joint_step.h"
+
+namespace mbot {
+
+// The layout hal/joint_step.S relies on (AVR: no padding).
+constexpr uint8_t kStepPrevious = 0, kStepLowPass = 2, kStepWindow = 4, kStepSum = 12, kStepNext = 14,
+                  kStepError = 15, kStepOutput = 17, kStepCarry = 21, kStepVelocity = 22,
+                  kStepVelocityReference = 24, kStepOffset = 26, kStepTarget = 30, kStepFeedforward = 34,
+                  kStepSize = 36;
+static_assert(offsetof(JointStep, estimator) + offsetof(VelocityEstimator, previous_) == kStepPrevious &&
+                  offsetof(VelocityEstimator, low_pass_) == kStepLowPass &&
+                  offsetof(VelocityEstimator, window_) == kStepWindow &&
+                  offsetof(VelocityEstimator, sum_) == kStepSum &&
+                  offsetof(VelocityEstimator, next_) == kStepNext &&
+                  offsetof(JointStep, lag) + offsetof(LagCompensator, error_) == kStepError &&
+                  offsetof(JointStep, lag) + offsetof(LagCompensator, output_) == kStepOutput &&
+                  offsetof(JointStep, lag) + offsetof(LagCompensator, carry_) == kStepCarry &&
+                  offsetof(JointStep, velocity) == kStepVelocity &&
+                  offsetof(JointStep, velocity_reference) == kStepVelocityReference &&
+                  offsetof(JointStep, offset) == kStepOffset && offsetof(JointStep, target) == kStepTarget &&
+                  offsetof(JointStep, feedforward) == kStepFeedforward && sizeof(JointStep) == kStepSize,
+              "hal/joint_step.S assumes this layout");
+static_assert(kInnerGainQ3 == 675 && kInnerZeroComplementQ16 == 3139 && kInnerPoleComplementQ23 == 40265 &&
+                  kInnerDeltaLimitQ8 == 16383 && kDriveLimit == 4194176 && kVelocityCountsLimit == 63 &&
+                  kVelocityLowPassShift == 1 && kVelocityAverageShift == 2 && kOuterGainQ16 == 47085 &&
+                  kPositionErrorLimit == 131071 && kSubCountsPerTurn == 4194304,
+              "hal/joint_step.S hard-codes these constants");
+extern "C" uint16_t mbot_joint_step(JointStep* step, uint16_t frame, uint8_t outer);
+// The six sensor frames (PD2..PD7 chip selects, see hal/joint_step.S).
+extern "C" void mbot_read_sensors(uint16_t* frames);
+// All six joints and their DAC words (see hal/joint_step.S): -> bad frames | saturated << 15.
+extern "C" uint16_t mbot_run_joints(JointStep* first, const uint16_t* frames, uint8_t fast, uint8_t outer,
+                                    uint8_t stride);
+
+}  // namespace mbot
