@@ -1,6 +1,6 @@
-// libFuzzer target: arbitrary bytes through the line reader, parser and dispatcher.
-// Invariants: every completed command gets exactly one terminal reply, and no accepted target
-// ever leaves the joint limits.  Every 32 bytes the input also supplies the six sensor frames of
+// libFuzzer target: arbitrary bytes through the receive ring, line reader, parser and command
+// execution.  Invariants: every completed command gets exactly one terminal reply, and no
+// planned target or reference ever leaves the joint limits.  Every 32 bytes the input also supplies the six sensor frames of
 // a control tick.  ASan/UBSan catch memory errors and signed overflow in the arithmetic.
 #include <cstdint>
 #include <cstdlib>
@@ -29,11 +29,20 @@ void check_reply(const std::string& reply) {
   if (terminals != 1) std::abort();
 }
 
-void check_limits(const mbot::Robot& robot) {
-  mbot::Status status;
-  robot.status(status);
+// Every target within the limits, except a joint held where it was found at power-up or after
+// a reset (within the hard margin, or limit-faulted): nothing planned ever leaves them.
+void check_limits(const Bench& bench) {
+  const mbot::Status status = bench.status();
+  const mbot::JointLimits& limits = bench.state.limits;
   for (uint8_t j = 0; j < mbot::kJoints; ++j) {
-    if (!robot.limits().allows(j, status.target_mdeg[j])) std::abort();
+    if ((status.limit_faults | status.sensor_faults) & (1u << j)) continue;
+    const int32_t margin = 250;  // kHardLimitMarginSub in mdeg
+    if (status.target_mdeg[j] < limits.lower_mdeg[j] - margin ||
+        status.target_mdeg[j] > limits.upper_mdeg[j] + margin) {
+      std::abort();
+    }
+    const int32_t reference = mbot::sub_counts_to_mdeg(bench.state.joint[j].step.target_sub_counts());
+    if (reference < limits.lower_mdeg[j] - margin || reference > limits.upper_mdeg[j] + margin) std::abort();
   }
 }
 
@@ -41,34 +50,23 @@ void check_limits(const mbot::Robot& robot) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   Bench bench;
-  // A G7 waiting for queue space: stop the stream instead of ticking through long segments.
-  bench.robot.set_wait_hook([](void* self) {
-    Bench& b = *static_cast<Bench*>(self);
-    b.robot.realtime(mbot::kStopByte);
-    b.wait_tick();
-  }, &bench);
   uint16_t frames[mbot::kJoints], dac[mbot::kJoints];
   for (uint8_t j = 0; j < mbot::kJoints; ++j) frames[j] = sensor_frame(static_cast<uint16_t>(100 * j));
-  bench.robot.tick(frames, dac);
-  for (uint8_t j = 0; j < mbot::kJoints; ++j) bench.held_frames[j] = frames[j];
+  bench.tick(frames, dac);
   for (size_t i = 0; i < size; ++i) {
-    const uint8_t byte = data[i];
-    if (bench.robot.realtime(byte)) {
-      if (byte == mbot::kResetByte) bench.reader.reset();
-      continue;
-    }
-    mbot::Line line;
-    if (bench.reader.feed(byte, line)) {
-      bench.robot.handle(line, bench.out);
-      check_reply(bench.out.take());
-      check_limits(bench.robot);
+    bench.arrive(data[i]);
+    bench.drain();
+    const std::string reply = bench.out.take();
+    if (!reply.empty()) {
+      check_reply(reply);
+      check_limits(bench);
     }
     if (i % 32 == 31) {  // a control tick on sensor frames taken from the input itself
       for (uint8_t j = 0; j < mbot::kJoints; ++j) {
         frames[j] = static_cast<uint16_t>(data[i - 2 * j] << 8 | data[i - 2 * j - 1]);
       }
-      bench.robot.tick(frames, dac);
-      check_limits(bench.robot);
+      bench.tick(frames, dac);
+      check_limits(bench);
     }
   }
   return 0;

@@ -3,12 +3,15 @@
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "../mbot/src/core/calibration.h"
 #include "../mbot/src/core/coefficients.h"
 #include "../mbot/src/core/controller.h"
 #include "../mbot/src/core/joint_step.h"
 #include "../mbot/src/core/parser.h"
+#include "../mbot/src/core/planner.h"
 #include "../mbot/src/core/sensor_frame.h"
 #include "../mbot/src/core/velocity.h"
 #include "check.h"
@@ -32,7 +35,7 @@ int flags_of(const std::string& status) {
   return std::atoi(status.c_str() + status.find("flags:") + 6);
 }
 
-// A bench whose robot has taken its first sensor reading at `pose`.
+// A bench whose controller has taken its first sensor reading at `pose`.
 void start_at(Bench& bench, const double pose[6]) {
   uint16_t dac[6];
   bench.ticks(1, pose, dac);
@@ -197,15 +200,15 @@ TEST(rejected_commands_change_nothing) {
   CHECK_STR(bench.send("G3 a10 b10 c10 d10 e10 f10;"), "ok\r\n");
   const std::string before = status_of(bench);
   // The thesis ready pose (§2.7) has q4 = 120 deg, outside the first octant (§6.1.2).
-  CHECK_STR(bench.send("G3 a15 b30 c0 d120 e0 f60;"), "error:9 joint limit\r\n");
-  CHECK_STR(bench.send("G1 a45 b45.001 c0;"), "error:9 joint limit\r\n");
-  CHECK_STR(bench.send("G1 a-0.001 b0 c0;"), "error:9 joint limit\r\n");
+  CHECK_STR(bench.send("G3 a15 b30 c0 d120 e0 f60;"), "error:9 joint limit (joint 4 upper 90.000)\r\n");
+  CHECK_STR(bench.send("G1 a45 b45.001 c0;"), "error:9 joint limit (joint 2 upper 45.000)\r\n");
+  CHECK_STR(bench.send("G1 a-0.001 b0 c0;"), "error:9 joint limit (joint 1 lower 0.000)\r\n");
   CHECK_STR(bench.send("G4 a7 b1;"), "error:8 value out of range\r\n");
   CHECK_STR(bench.send("G4 a0 b1;"), "error:8 value out of range\r\n");
   CHECK_STR(bench.send("G4 a1.5 b1;"), "error:8 value out of range\r\n");
-  CHECK_STR(bench.send("G4 a1 b91;"), "error:9 joint limit\r\n");
+  CHECK_STR(bench.send("G4 a1 b91;"), "error:9 joint limit (joint 1 upper 90.000)\r\n");
   CHECK_STR(bench.send("G6 a1 b180.001;"), "error:8 value out of range\r\n");
-  CHECK_STR(bench.send("G6 a1 b20;"), "error:9 joint limit\r\n");  // target would leave [0, 90]
+  CHECK_STR(bench.send("G6 a1 b20;"), "error:9 joint limit (joint 1 lower 0.000)\r\n");  // target would leave [0, 90]
   CHECK_STR(status_of(bench), before);
   CHECK_EQ(bench.storage.writes, 0);
   CHECK_STR(bench.send("G1 a0 b45 c45;"), "ok\r\n");  // the bounds themselves are allowed
@@ -231,10 +234,10 @@ TEST(calibration_offsets_persist_and_shift_the_reading) {
 
   Bench rebooted;
   std::memcpy(rebooted.storage.bytes, bench.storage.bytes, sizeof bench.storage.bytes);
-  rebooted.robot.begin();
+  rebooted.begin();
   CHECK_STR(rebooted.send("G5;"), "[offsets:2.500,0.000,0.000,0.000,0.000,-3.000]\r\nok\r\n");
   rebooted.storage.bytes[5] ^= 1;  // a corrupted image loads as defaults
-  rebooted.robot.begin();
+  rebooted.begin();
   CHECK_STR(rebooted.send("G5;"), "[offsets:0.000,0.000,0.000,0.000,0.000,0.000]\r\nok\r\n");
 }
 
@@ -243,13 +246,18 @@ TEST(immediate_stop_resume_and_reset) {
   start_at(bench, kZero);
   CHECK_STR(bench.send("G3 a80 b40 c40 d80 e80 f80;"), "ok\r\n");
   // The stop byte in the middle of a command acts at once and leaves the command intact.
-  CHECK_STR(bench.send("G4 a1 !b5;"), "error:12 stopped\r\n");
   uint16_t dac[6];
+  bench.ticks(40, kZero, dac);  // the profiled move is under way ...
+  const int32_t reference = bench.state.joint[0].step.target;
+  CHECK(reference > 0);
+  // ... and the stop byte in the middle of a command acts at once and leaves the command intact
+  CHECK_STR(bench.send("G4 a1 !b5;"), "error:12 stopped\r\n");
   const double moved[6] = {11.25, 5.625, 5.625, 11.25, 11.25, 11.25};
-  bench.ticks(1, moved, dac);
+  bench.ticks(8, moved, dac);
   std::string status = status_of(bench);
   CHECK(status.find("<stop|") == 0);
-  CHECK(status.find("tgt:11.250,5.625,5.625,11.250,11.250,11.250|") != std::string::npos);
+  CHECK_EQ(bench.state.joint[0].step.target, reference);  // the references stop where they are
+  CHECK(status.find("|queue:0>") != std::string::npos);
   CHECK_EQ(flags_of(status) & (kFlagStopped | kFlagCalibrationDefault), 17);
   CHECK_STR(bench.send("~G4 a1 b5;"), "ok\r\n");
   CHECK_STR(bench.send("G4 a2 b\x18"), "");  // reset drops the partial command
@@ -259,11 +267,45 @@ TEST(immediate_stop_resume_and_reset) {
   CHECK(status.find("tgt:11.250,5.625,5.625,11.250,11.250,11.250|") != std::string::npos);
 }
 
-TEST(stop_freezes_targets_into_the_limits) {
+TEST(power_up_holds_the_measured_position_and_latches_a_limit_fault_outside) {
+  // No motion without a command: the references are the measured angles, even outside the
+  // limits; beyond the hard margin (0.25 deg) a limit fault latches, that drive is off, and
+  // motion is refused until Ctrl-X finds the joint back inside.
   Bench bench;
-  const double outside[6] = {-2.8125, 50.625, 0, 118.125, 0, 56.25};
-  start_at(bench, outside);
-  CHECK(status_of(bench).find("tgt:0.000,45.000,0.000,90.000,0.000,56.250|") != std::string::npos);
+  const double outside[6] = {-2.8125, 50.625, 0, 118.125, 0.2, 56.25};
+  uint16_t dac[6];
+  bench.ticks(4, outside, dac);
+  std::string status = status_of(bench);
+  CHECK(status.find("<fault|pos:-2.813,50.625,0.000,118.125,0.198,56.250|"
+                    "tgt:-2.813,50.625,0.000,118.125,0.198,56.250|") == 0);
+  CHECK(status.find("|sensor:0|fault:4,4,0,4,0,0|") != std::string::npos);
+  CHECK(flags_of(status) & kFlagLimitFault);
+  CHECK_EQ(dac[0], kDacMidScale);
+  CHECK_EQ(dac[1], kDacMidScale);
+  CHECK_EQ(dac[3], kDacMidScale);
+  CHECK_STR(bench.send("G4 a3 b10;"), "error:15 limit fault\r\n");
+  CHECK_STR(bench.send("G7 a1 b1 c1 d1 e1 f1 g100;"), "error:15 limit fault\r\n");
+  const double inside[6] = {2.8125, 40.0, 0, 88.0, 0.2, 56.25};
+  bench.send("\x18");
+  bench.ticks(4, inside, dac);
+  status = status_of(bench);
+  CHECK(status.find("<idle|") == 0);
+  CHECK(status.find("|fault:0,0,0,0,0,0|") != std::string::npos);
+  CHECK_STR(bench.send("G4 a3 b10;"), "ok\r\n");
+}
+
+TEST(a_joint_beyond_the_hard_margin_in_motion_latches_a_limit_fault) {
+  Bench bench;
+  start_at(bench, kZero);
+  CHECK_STR(bench.send("G4 a2 b10;"), "ok\r\n");
+  uint16_t dac[6];
+  bench.ticks(16, kZero, dac);
+  const double beyond[6] = {0, 45.5, 0, 0, 0, 0};  // (a drive that ran away)
+  bench.ticks(4, beyond, dac);
+  const std::string status = status_of(bench);
+  CHECK(status.find("<fault|") == 0 && status.find("|fault:0,4,0,0,0,0|") != std::string::npos);
+  CHECK(status.find("|queue:0>") != std::string::npos);  // the others stop
+  CHECK_EQ(dac[1], kDacMidScale);
 }
 
 TEST(a_sensor_fault_stops_its_drive_and_the_others_hold) {
@@ -272,39 +314,42 @@ TEST(a_sensor_fault_stops_its_drive_and_the_others_hold) {
   CHECK_STR(bench.send("G4 a1 b45;"), "ok\r\n");
   uint16_t frames[6], dac[6];
   for (int j = 0; j < 6; ++j) frames[j] = sensor_frame(0);
-  for (int k = 0; k < kOuterDivider; ++k) bench.robot.tick(frames, dac);  // one outer period
+  for (int k = 0; k < 5 * kOuterDivider; ++k) bench.tick(frames, dac);  // the profile starts
   CHECK(dac[0] > kDacMidScale);  // driving towards 45 deg
   frames[2] = sensor_frame(100);
   frames[0] = sensor_frame(200);  // joint 1 has moved a little
-  bench.robot.tick(frames, dac);
+  bench.tick(frames, dac);
   frames[2] = static_cast<uint16_t>(sensor_frame(100) ^ 0x0004);  // a flipped bit on joint 3
-  CHECK(bench.robot.tick(frames, dac) == 4);  // its link is to be reset
+  CHECK(bench.tick(frames, dac) == 4);  // its link is to be reset
   CHECK_EQ(dac[2], kDacMidScale);  // never driven on stale data
   std::string status = status_of(bench);
   CHECK(status.find("<fault|") == 0);
   CHECK(flags_of(status) & kFlagSensorFault);
   CHECK(status.find("|sensor:4|fault:0,0,1,0,0,0|link:4|queue:0>") != std::string::npos);
-  // the healthy joints hold where they are (joint 1: 200 counts = 4.395 deg), motion is refused
-  CHECK(status.find("tgt:4.395,0.000,2.197,0.000,0.000,0.000|") != std::string::npos);
+  // the healthy joints stop where their references are (short of 45 deg), motion is refused
+  const int32_t held = bench.state.joint[0].step.target;
+  CHECK(held > 0 && held < mdeg_to_sub_counts(45000) * 256);
+  bench.tick(frames, dac);
+  CHECK_EQ(bench.state.joint[0].step.target, held);
   CHECK_STR(bench.send("G4 a1 b10;"), "error:13 sensor fault\r\n");
   CHECK_STR(bench.send("G7 a1 b1 c1 d1 e1 f1 g10;"), "error:13 sensor fault\r\n");
   frames[2] = sensor_frame(100);  // the link is back ...
   for (int k = 0; k < 4; ++k) {
-    CHECK(bench.robot.tick(frames, dac) == 0);
+    CHECK(bench.tick(frames, dac) == 0);
     CHECK_EQ(dac[2], kDacMidScale);  // ... but the fault stays latched until a reset
   }
   CHECK(status_of(bench).find("sensor:4|fault:0,0,1,0,0,0|link:0|") != std::string::npos);
   bench.send("\x18");
   frames[4] = 0xffff;  // disconnected: MISO pulled up
-  bench.robot.tick(frames, dac);
+  bench.tick(frames, dac);
   frames[5] = sensor_frame(0, true);  // the error flag
-  bench.robot.tick(frames, dac);
+  bench.tick(frames, dac);
   status = status_of(bench);
   CHECK(status.find("sensor:48|fault:0,0,0,0,3,2|link:48|") != std::string::npos);
   frames[4] = frames[5] = sensor_frame(0);
   bench.send("\x18");
-  bench.robot.tick(frames, dac);
-  bench.robot.tick(frames, dac);
+  bench.tick(frames, dac);
+  bench.tick(frames, dac);
   CHECK(status_of(bench).find("<idle|") == 0);
 }
 
@@ -433,7 +478,7 @@ TEST(cascade_brings_a_first_order_drive_to_the_target) {
   uint16_t frames[6], dac[6];
   for (int k = 0; k < 1250; ++k) {  // 1 s
     for (int j = 0; j < 6; ++j) frames[j] = sensor_frame(j == 1 ? counts_of_degrees(q * 180 / M_PI) : 0);
-    bench.robot.tick(frames, dac);
+    bench.tick(frames, dac);
     const double volts = (dac[1] - 2048.0) * 5.0 / 2048.0;
     const double w_ss = b / a * volts;
     const double w_next = w_ss + (w - w_ss) * decay;
@@ -457,11 +502,12 @@ TEST(streamed_segments_step_the_reference_every_outer_period) {
   CHECK(status_of(bench).find("|queue:2>") != std::string::npos);
   std::string targets;
   for (int k = 0; k < 4 * 8; ++k) {
-    bench.robot.tick(frames, dac);
+    bench.tick(frames, dac);
     if (k % 4 == 3) {  // after each stream step (phase 3)
-      const std::string status = status_of(bench);
-      const size_t at = status.find("tgt:") + 4;
-      targets += status.substr(at, status.find(',', at) - at) + " ";
+      const int32_t mdeg = sub_counts_to_mdeg(bench.state.joint[0].step.target_sub_counts());
+      char text[16];
+      std::snprintf(text, sizeof text, "%.3f ", mdeg / 1000.0);
+      targets += text;
     }
   }
   // samples 0, 2.5, 5, 7.5 of the first segment, 10, 11 of the second, then its end
@@ -470,24 +516,207 @@ TEST(streamed_segments_step_the_reference_every_outer_period) {
   CHECK(status_of(bench).find("|queue:0>") != std::string::npos);
   // A segment that announces another, which does not come in time: the underrun is reported.
   CHECK_STR(bench.send("G7 a20 b0 c0 d0 e0 f0 g3.2 h1;"), "ok\r\n");
-  for (int k = 0; k < 12; ++k) bench.robot.tick(frames, dac);
+  for (int k = 0; k < 12; ++k) bench.tick(frames, dac);
   CHECK(flags_of(status_of(bench)) & kFlagStreamUnderrun);
   // Bad segments change nothing; a step move cancels a stream; the stop cancels it too.
-  CHECK_STR(bench.send("G7 a91 b0 c0 d0 e0 f0 g10;"), "error:9 joint limit\r\n");
+  CHECK_STR(bench.send("G7 a91 b0 c0 d0 e0 f0 g10;"), "error:9 joint limit (joint 1 upper 90.000)\r\n");
   CHECK_STR(bench.send("G7 a1 b0 c0 d0 e0 f0 g1;"), "error:8 value out of range\r\n");
   CHECK_STR(bench.send("G7 a1 b0 c0 d0 e0 f0 g10 h2;"), "error:8 value out of range\r\n");
   CHECK_STR(bench.send("G7 a1 b0 c0 d0 e0 f0;"), "error:7 missing parameter\r\n");
   CHECK_STR(bench.send("G7 a30 b0 c0 d0 e0 f0 g1000;"), "ok\r\n");
+  // a step move replaces the stream: a profile of two segments (accelerate, brake) to 5 deg
   CHECK_STR(bench.send("G4 a1 b5;"), "ok\r\n");
   CHECK(status_of(bench).find("tgt:5.000,") != std::string::npos &&
-        status_of(bench).find("|queue:0>") != std::string::npos);
-  // Flow control: the ninth segment waits for a free slot (here the wait hook runs ticks).
-  for (int i = 0; i < 9; ++i) CHECK_STR(bench.send("G7 a40 b0 c0 d0 e0 f0 g3.2 h1;"), "ok\r\n");
+        status_of(bench).find("|queue:2>") != std::string::npos);
+  for (int k = 0; k < 400; ++k) bench.tick(frames, dac);
+  CHECK(status_of(bench).find("|queue:0>") != std::string::npos);
+  CHECK_EQ(bench.state.joint[0].step.target_sub_counts(), mdeg_to_sub_counts(5000));
+  // The main loop never waits: a ninth segment finds the queue full and is answered at once.
+  for (int i = 0; i < 8; ++i) CHECK_STR(bench.send("G7 a40 b0 c0 d0 e0 f0 g320 h1;"), "ok\r\n");
+  CHECK_STR(bench.send("G7 a40 b0 c0 d0 e0 f0 g320 h1;"), "error:16 queue full\r\n");
   CHECK(status_of(bench).find("|queue:8>") != std::string::npos);
   bench.send("!");
-  bench.robot.tick(frames, dac);
+  bench.tick(frames, dac);
   CHECK(status_of(bench).find("|queue:0>") != std::string::npos);
   CHECK_STR(bench.send("G7 a40 b0 c0 d0 e0 f0 g3.2;"), "error:12 stopped\r\n");
+}
+
+// --- receive ring, line editing, reset ------------------------------------------------------
+
+namespace {
+uint32_t xorshift(uint32_t& state) {
+  state ^= state << 13;
+  state ^= state >> 17;
+  state ^= state << 5;
+  return state;
+}
+}  // namespace
+
+TEST(a_line_that_lost_bytes_never_runs_and_only_such_lines_answer_14) {
+  // Bursts of one-joint moves arrive while the main loop is busy (writing a long reply): the
+  // ring overflows.  Every received line is answered; those with a lost byte anywhere in them
+  // (terminator included) answer error:14, all others run exactly as sent.  Many seeds.
+  int damaged = 0, intact = 0;
+  for (uint32_t seed = 1; seed <= 200; ++seed) {
+    uint32_t rng = seed * 2654435761u;
+    Bench bench;
+    start_at(bench, kZero);
+    std::string sent;
+    std::vector<std::pair<int, int>> line_values;  // joint, mdeg, per sent line
+    for (int i = 0; i < 80; ++i) {
+      const int joint = 1 + static_cast<int>(xorshift(rng) % 6);
+      const int mdeg = 500 + static_cast<int>(xorshift(rng) % 44000);
+      char text[40];
+      std::snprintf(text, sizeof text, "G4 a%d b%d.%03d;", joint, mdeg / 1000, mdeg % 1000);
+      sent += text;
+      line_values.push_back({joint, mdeg});
+    }
+    // the model: which sent bytes arrive, and where the losses are
+    std::string received;
+    std::vector<bool> lost_before;  // per received byte
+    std::vector<int> line_of;       // the sent line of each received byte
+    size_t in_ring = 0;
+    bool lost = false;
+    int sent_line = 0;
+    for (size_t i = 0; i < sent.size(); ++i) {
+      if (xorshift(rng) % 64 == 0) {  // the main loop catches up
+        bench.drain();
+        in_ring = 0;
+      }
+      const char c = sent[i];
+      if (in_ring == ReceiveBuffer::kSize - 1) {
+        lost = true;
+      } else {
+        received += c;
+        lost_before.push_back(lost);
+        line_of.push_back(sent_line);
+        lost = false;
+        ++in_ring;
+      }
+      bench.received.push(static_cast<uint8_t>(c));
+      if (c == ';') ++sent_line;
+    }
+    bench.drain();
+    // expected replies: one per received ';'; damaged iff a loss mark lies in the line
+    std::string expected;
+    bool line_damaged = false;
+    int first_line = -1;
+    std::vector<std::pair<int, int>> runs;
+    for (size_t k = 0; k < received.size(); ++k) {
+      if (first_line < 0) first_line = line_of[k];
+      line_damaged |= lost_before[k];
+      if (received[k] == ';') {
+        expected += line_damaged ? "error:14 input overflow\r\n" : "ok\r\n";
+        if (line_damaged) ++damaged; else ++intact;
+        if (!line_damaged) runs.push_back(line_values[first_line]);
+        line_damaged = false;
+        first_line = -1;
+      }
+    }
+    const std::string replies = bench.out.take();
+    if (replies != expected) std::printf("  seed %u differs\n", seed);
+    CHECK(replies == expected);
+    // the last intact line of each joint is its target
+    int32_t targets[6] = {0, 0, 0, 0, 0, 0};
+    for (const auto& run : runs) targets[run.first - 1] = run.second;
+    const Status status = bench.status();
+    for (int j = 0; j < 6; ++j) CHECK_EQ(status.target_mdeg[j], targets[j]);
+  }
+  std::printf("  receive ring: 200 seeds, %d damaged lines answered error:14, %d intact lines ran\n",
+              damaged, intact);
+  CHECK(damaged > 100 && intact > 1000);
+}
+
+TEST(reset_drops_only_the_partial_line) {
+  Bench bench;
+  start_at(bench, kZero);
+  // received while the main loop is busy: a complete command, a partial one, Ctrl-X, the rest
+  for (char c : std::string("G4 a1 b10;G4 a2 b")) bench.arrive(static_cast<uint8_t>(c));
+  bench.arrive(kResetByte);
+  for (char c : std::string("5;G4 a3 b7;")) bench.arrive(static_cast<uint8_t>(c));
+  bench.drain();
+  CHECK_STR(bench.out.take(), "ok\r\nerror:2 expected a letter\r\nok\r\n");
+  CHECK(status_of(bench).find("tgt:10.000,0.000,7.000,") != std::string::npos);
+}
+
+TEST(backspace_and_delete_edit_the_line) {
+  Bench bench;
+  start_at(bench, kZero);
+  CHECK_STR(bench.send("G4 a1 b9\x08" "20;"), "ok\r\n");
+  CHECK(status_of(bench).find("tgt:20.000,") != std::string::npos);
+  CHECK_STR(bench.send("G4 a1 b33\x7f\x7f" "4;"), "ok\r\n");
+  CHECK(status_of(bench).find("tgt:4.000,") != std::string::npos);
+  CHECK_STR(bench.send("\x08\x08 \x7f;"), "ok\r\n");  // nothing left to delete: an empty command
+  CHECK_STR(bench.send(std::string(120, 'x') + "\x08;"), "error:10 line too long\r\n");
+}
+
+// --- planner ---------------------------------------------------------------------------------
+
+TEST(a_profiled_move_never_passes_its_target_and_stays_inside_the_limits) {
+  Bench bench;
+  start_at(bench, kZero);
+  uint16_t dac[6];
+  CHECK_STR(bench.send("G3 a90 b45 c10 d0.1 e45 f0;"), "ok\r\n");
+  CHECK(status_of(bench).find("tgt:90.000,45.000,10.000,0.100,45.000,0.000|") != std::string::npos);
+  const int32_t aimed[6] = {mdeg_to_sub_counts(90000) - kLimitInsetSub, mdeg_to_sub_counts(45000) - kLimitInsetSub,
+                            mdeg_to_sub_counts(10000), kLimitInsetSub, mdeg_to_sub_counts(45000), kLimitInsetSub};
+  int32_t previous[6] = {0, 0, 0, 0, 0, 0}, speed[6] = {0, 0, 0, 0, 0, 0};
+  double top_speed = 0, top_accel = 0;
+  for (int k = 0; k < 1000; ++k) {
+    bench.ticks(1, kZero, dac);
+    if (k % kOuterDivider != 0) continue;
+    for (int j = 0; j < 6; ++j) {
+      const int32_t now = bench.state.joint[j].step.target_sub_counts();
+      CHECK(now >= 0 && now <= aimed[j]);  // monotonic toward the aim, never beyond
+      const int32_t v = now - previous[j];
+      top_speed = std::max(top_speed, double(v));
+      top_accel = std::max(top_accel, std::fabs(double(v - speed[j])));
+      speed[j] = v;
+      previous[j] = now;
+    }
+  }
+  for (int j = 0; j < 6; ++j) CHECK_EQ(previous[j], aimed[j]);
+  CHECK(top_speed <= planner::kMoveSpeed * 1.02);
+  CHECK(top_accel <= planner::kMoveAccel * 1.02);
+  std::printf("  profiled move: top speed %.2f rad/s, top acceleration %.1f rad/s^2\n",
+              top_speed * kRadPerSubCount / 3.2e-3, top_accel * kRadPerSubCount / (3.2e-3 * 3.2e-3));
+  CHECK(status_of(bench).find("<idle|") == std::string::npos);  // (the sensors read 0 here)
+}
+
+TEST(a_segment_too_fast_into_a_limit_is_refused) {
+  Bench bench;
+  start_at(bench, kZero);
+  // 90 deg in 0.5 s ends at the limit at 3.1 rad/s: it could not stop there
+  CHECK_STR(bench.send("G7 a90 b0 c0 d0 e0 f0 g500;"), "error:9 joint limit (joint 1 upper 90.000 at speed)\r\n");
+  CHECK_STR(bench.send("G7 a80 b0 c0 d0 e0 f0 g500;"), "ok\r\n");  // 10 deg of room
+  CHECK_STR(bench.send("G7 a90 b0 c0 d0 e0 f0 g2000;"), "ok\r\n");  // slow into the limit
+  CHECK_STR(bench.send("G7 a0 b0 c0 d0 e0 f0 g100;"), "error:9 joint limit (joint 1 lower 0.000 at speed)\r\n");
+  CHECK(planner::stopping_overshoot_mdeg(14324) < 100);   // 0.25 rad/s (0.06 deg measured)
+  CHECK(planner::stopping_overshoot_mdeg(89954) > 500);   // 1.57 rad/s (0.50 deg measured)
+}
+
+TEST(g6_answers_ok_only_after_the_eeprom_write) {
+  struct Recording : MemoryStorage {
+    const std::string* out = nullptr;
+    std::string at_write;
+    void write(uint16_t address, const uint8_t* data, uint8_t length) override {
+      at_write = *out;
+      MemoryStorage::write(address, data, length);
+    }
+  };
+  Recording storage;
+  Bench bench;
+  storage.out = &bench.out.text;
+  start_at(bench, kZero);
+  ReceiveBuffer& ring = bench.received;
+  LineReader reader;
+  for (char c : std::string("G6 a2 b-1.5;")) ring.push(static_cast<uint8_t>(c));
+  for (int16_t c = ring.pop(); c != ReceiveBuffer::kNothing; c = ring.pop()) {
+    protocol::receive(bench.state, storage, reader, c, bench.out);
+  }
+  CHECK_EQ(storage.writes, 1);
+  CHECK_STR(storage.at_write, "");  // nothing answered yet when the EEPROM was written
+  CHECK_STR(bench.out.take(), "ok\r\n");
 }
 
 int main() {

@@ -37,11 +37,6 @@ uint32_t speed_mdeg_s(int32_t step) {
   return (counts * 27465u) >> 10;
 }
 
-// The speed of joint j at the end of a segment.
-int32_t final_step(const Segment& segment, uint8_t j) {
-  return segment.step[j] + (segment.accelerates ? int32_t(segment.ticks - 1) * segment.accel[j] : 0);
-}
-
 void fill_linear(Segment& slot, uint8_t j, int32_t start, int32_t end, uint16_t ticks) {
   slot.end[j] = end;
   slot.step[j] = (end - start) * 256 / static_cast<int32_t>(ticks);  // |end - start| < 2^22
@@ -173,12 +168,12 @@ Error queue_segment(State& s, const int32_t* end_mdeg, int32_t duration_millis, 
   // stream (stop, fault, reset) or before anything was planned, the references.
   int32_t start[kJoints];
   uint8_t epoch;
-  bool active;
   {
     CriticalSection guard;
+    const Error refused = motion_refused(s);
+    if (refused != Error::None) return refused;
     if (static_cast<uint8_t>(s.head - s.tail) >= kSegmentQueueLength) return Error::QueueFull;
     epoch = s.epoch;
-    active = s.running || s.head != s.tail;
     if (epoch != s.planned_epoch) {
       for (uint8_t j = 0; j < kJoints; ++j) start[j] = s.joint[j].step.target_sub_counts();
     }
@@ -187,7 +182,6 @@ Error queue_segment(State& s, const int32_t* end_mdeg, int32_t duration_millis, 
     for (uint8_t j = 0; j < kJoints; ++j) start[j] = s.stream_end[j];
   }
   Segment& slot = s.queue[s.head & kQueueMask];  // not visible to the tick until published
-  const Segment& previous = s.queue[(s.head - 1) & kQueueMask];
   for (uint8_t j = 0; j < kJoints; ++j) {
     fill_linear(slot, j, start[j], aim(s.joint[j], mdeg_to_sub_counts(end_mdeg[j])), ticks);
   }
@@ -198,12 +192,11 @@ Error queue_segment(State& s, const int32_t* end_mdeg, int32_t duration_millis, 
   for (uint8_t j = 0; j < kJoints; ++j) {
     const int32_t step = slot.step[j];
     if (step == 0) continue;
-    uint32_t speed = speed_mdeg_s(step);
-    const int32_t before = active ? final_step(previous, j) : 0;  // the joint may still run at that
-    if ((before > 0) == (step > 0) && speed_mdeg_s(before) > speed) speed = speed_mdeg_s(before);
-    const int32_t overshoot = stopping_overshoot_mdeg(speed);
     const bool upper = step > 0;
     const int32_t end = sub_counts_to_mdeg(slot.end[j]);
+    // (A joint that enters the segment faster, at the previous one's speed, stops before the
+    // previous end plus its overshoot: that segment passed this check itself.)
+    const int32_t overshoot = stopping_overshoot_mdeg(speed_mdeg_s(step));
     const int32_t room = upper ? s.limits.upper_mdeg[j] - end : end - s.limits.lower_mdeg[j];
     if (overshoot > room + 80) {
       why.joint = j;
