@@ -18,7 +18,7 @@ class UartOutput : public mbot::Output {
 constexpr uint32_t kBaud = 57600;  // §5.5
 
 EepromStorage storage;
-mbot::State state;
+mbot::State& state = control_timer::state;
 mbot::LineReader reader;
 UartOutput output;
 
@@ -29,7 +29,7 @@ bool realtime(uint8_t byte) { return mbot::protocol::realtime(state, byte); }
 void setup() {
   mbot::protocol::begin(state, storage);
   uart::begin(kBaud, realtime);
-  control_timer::begin(state);
+  control_timer::begin();
 }
 
 void loop() {

@@ -58,7 +58,7 @@ constexpr int32_t kLimitInsetSub = 3495;
 // period: G7's linear segments have accel 0, the planner's profiled moves accelerate and brake.
 struct Segment {
   int32_t end[kJoints];          // sub-counts
-  int32_t step[kJoints];         // the first period's step, Q8 sub-counts
+  int32_t step[kJoints];         // the first period's step, Q8 sub-counts (then the current one)
   int16_t accel[kJoints];        // the step's change per period, Q8 sub-counts
   int16_t feedforward[kJoints];  // the step per inner period, velocity units (linear segments)
   uint16_t ticks;
@@ -111,7 +111,6 @@ struct State {
   bool finishing = false;      // the last sample of the running segment is in use
   uint16_t remaining = 0;      // outer periods left in the running segment
   Joint joint[kJoints];
-  int32_t stream_step[kJoints] = {};  // the running segment's current step, Q8 sub-counts
   Segment queue[kSegmentQueueLength];
   // The main loop's own.
   int32_t stream_end[kJoints] = {};   // where the next queued segment starts [sub-counts]

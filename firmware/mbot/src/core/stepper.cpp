@@ -4,7 +4,9 @@ namespace mbot {
 namespace stepper {
 
 void discard_stream(State& s) {
-  for (Joint& joint : s.joint) joint.step.feedforward = 0;
+  if (s.running) {  // (the feed-forward is zero otherwise)
+    for (Joint& joint : s.joint) joint.step.feedforward = 0;
+  }
   s.tail = s.head;
   s.running = s.finishing = false;
   s.epoch = static_cast<uint8_t>(s.epoch + 1);
@@ -38,43 +40,6 @@ void acquire(State& s) {
   s.phase = 0;
   s.freeze_request = 0;
   s.initialized = true;
-}
-
-void step_stream(State& s) {
-  // The reference of sample k of a segment is start + step_0 + ... + step_(k-1), step_i =
-  // step_0 + i accel: sample 0 when the segment begins, one step more every outer period
-  // after, and its end exactly once it is done.
-  if (s.finishing) {  // the last sample was used for a whole outer period: now the end
-    const Segment& done = s.queue[s.tail & kQueueMask];
-    for (uint8_t j = 0; j < kJoints; ++j) {
-      s.joint[j].step.target = done.end[j] * 256;
-      s.joint[j].step.feedforward = 0;
-    }
-    if (done.more && static_cast<uint8_t>(s.tail + 1) == s.head) s.flags |= kFlagStreamUnderrun;
-    s.tail = static_cast<uint8_t>(s.tail + 1);
-    s.running = s.finishing = false;
-  }
-  if (!s.running) {
-    if (s.tail == s.head) return;
-    const Segment& next = s.queue[s.tail & kQueueMask];  // starts at the previous end (or hold)
-    for (uint8_t j = 0; j < kJoints; ++j) {
-      s.stream_step[j] = next.step[j];
-      s.joint[j].step.feedforward = next.feedforward[j];
-    }
-    s.remaining = next.ticks;
-    s.running = true;
-  } else {
-    const Segment& segment = s.queue[s.tail & kQueueMask];
-    if (segment.accelerates) {
-      for (uint8_t j = 0; j < kJoints; ++j) {
-        s.joint[j].step.target += s.stream_step[j];
-        s.stream_step[j] += segment.accel[j];
-      }
-    } else {
-      for (uint8_t j = 0; j < kJoints; ++j) s.joint[j].step.target += s.stream_step[j];
-    }
-  }
-  s.finishing = --s.remaining == 0;
 }
 
 __attribute__((noinline)) uint16_t tick_joint_rarely(State& s, uint8_t j, uint16_t frame) {

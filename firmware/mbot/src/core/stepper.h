@@ -18,7 +18,7 @@ namespace stepper {
 
 uint16_t tick_joint_rarely(State& s, uint8_t j, uint16_t frame);  // boot, reset, faults
 void run_rare_joints(State& s, const uint16_t frames[kJoints]);   // those of after_joints()
-void step_stream(State& s);  // start of an outer period: the streamed reference
+
 void acquire(State& s);       // boot or reset: hold the measured positions, check the limits
 // The window of raw sensor counts that check_limit() accepts, for the joint's offset (main
 // loop, in a critical section, whenever the offset changes).
@@ -26,6 +26,54 @@ void set_limit_window(Joint& joint);
 void discard_stream(State& s);  // stop where the reference is: no segment, no feed-forward
 
 // (Inline: they run once per tick, in the timer interrupt.)
+
+// Start of an outer period: the streamed reference.
+inline void step_stream(State& s) {
+  // The reference of sample k of a segment is start + step_0 + ... + step_(k-1), step_i =
+  // step_0 + i accel (the running segment's slot holds the current step: the tick owns it):
+  // sample 0 when the segment begins, one step more every outer period after, and its end
+  // exactly once it is done -- which is the next segment's sample 0.
+  if (s.running && !s.finishing) {
+    Segment& segment = s.queue[s.tail & kQueueMask];
+    if (segment.accelerates) {
+      for (uint8_t j = 0; j < kJoints; ++j) {
+        s.joint[j].step.target += segment.step[j];
+        segment.step[j] += segment.accel[j];
+      }
+    } else {
+      for (uint8_t j = 0; j < kJoints; ++j) s.joint[j].step.target += segment.step[j];
+    }
+    s.finishing = --s.remaining == 0;
+    return;
+  }
+  if (s.finishing) {  // the last sample was used for a whole outer period: now the end
+    const Segment& done = s.queue[s.tail & kQueueMask];
+    s.tail = static_cast<uint8_t>(s.tail + 1);
+    s.running = s.finishing = false;
+    if (s.tail != s.head) {  // the next segment starts there, in the same period
+      const Segment& next = s.queue[s.tail & kQueueMask];
+      for (uint8_t j = 0; j < kJoints; ++j) {
+        s.joint[j].step.target = done.end[j] * 256;
+        s.joint[j].step.feedforward = next.feedforward[j];
+      }
+    } else {
+      for (uint8_t j = 0; j < kJoints; ++j) {
+        s.joint[j].step.target = done.end[j] * 256;
+        s.joint[j].step.feedforward = 0;
+      }
+      if (done.more) s.flags |= kFlagStreamUnderrun;
+      return;
+    }
+  } else {
+    if (s.tail == s.head) return;
+    const Segment& next = s.queue[s.tail & kQueueMask];  // starts at the reference
+    for (uint8_t j = 0; j < kJoints; ++j) s.joint[j].step.feedforward = next.feedforward[j];
+  }
+  s.remaining = s.queue[s.tail & kQueueMask].ticks;
+  s.running = true;
+  s.finishing = --s.remaining == 0;
+}
+
 
 // Latch a limit fault on joint j (bit = 1 << j) if its last reading is beyond the hard margin
 // (16-bit arithmetic on the raw counts: a dozen cycles).
@@ -63,7 +111,14 @@ inline void begin_tick(State& s) {
   // phase 3, before all of them.
   static const uint8_t kOuterMasks[kOuterDivider] = {0x03, 0x0C, 0x30, 0x00};
   s.outer = kOuterMasks[s.phase];
-  if (s.phase == kOuterDivider - 1) step_stream(s);
+  // The immediate stop: the references stop where they are, this very tick (instead of the
+  // stream's step, so that the tick is no longer for it).
+  if (s.freeze_request) {
+    s.freeze_request = 0;
+    discard_stream(s);
+  } else if (s.phase == kOuterDivider - 1) {
+    step_stream(s);
+  }
 }
 
 // (`bit` is 1 << joint, which the caller's loop keeps.)
@@ -100,12 +155,8 @@ inline uint8_t end_tick(State& s) {
       case 2: check_limit(s, 4, 0x10); check_limit(s, 5, 0x20); break;
       default: break;
     }
-    // The immediate stop, or a new fault (that joint's drive is off): the others stop where
-    // their reference is.
-    if (s.freeze_request || s.faults() != faults_before) {
-      s.freeze_request = 0;
-      discard_stream(s);
-    }
+    // A new fault (that joint's drive is off): the others stop where their reference is.
+    if (s.faults() != faults_before) discard_stream(s);
     s.phase = static_cast<uint8_t>(s.phase + 1 == kOuterDivider ? 0 : s.phase + 1);
   }
   uint8_t flags = static_cast<uint8_t>(s.flags & ~(kFlagSaturated | kFlagSensorFault | kFlagLimitFault));

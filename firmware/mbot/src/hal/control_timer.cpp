@@ -11,12 +11,9 @@
 
 namespace control_timer {
 
-namespace {
-mbot::State* controlled = nullptr;
-}  // namespace
+mbot::State state;
 
-void begin(mbot::State& state) {
-  controlled = &state;
+void begin() {
   PORTB &= static_cast<uint8_t>(~(_BV(board::kProbeBit) | _BV(board::kOuterProbeBit)));
   DDRB |= _BV(board::kProbeBit) | _BV(board::kOuterProbeBit);
   PORTC &= static_cast<uint8_t>(~(_BV(board::kEntryProbeBit) | _BV(board::kStreamProbeBit)));
@@ -36,7 +33,7 @@ void begin(mbot::State& state) {
 ISR(TIMER1_COMPA_vect) {
   using namespace control_timer;
   PORTC |= _BV(board::kEntryProbeBit);
-  if (TCNT1 >= kSyncCycles - 16) controlled->tick_overrun = 1;
+  if (TCNT1 >= kSyncCycles - 16) state.tick_overrun = 1;
   // Wait until 16 cycles before the sampling instant (this loop takes 8 cycles a turn, so it
   // leaves 0 .. 7 cycles late), then take the remaining 0 .. 7 off exactly: a jump into a run
   // of 7 NOPs, as far in as TCNT1 shows the loop to have overshot.  From here on the tick's
@@ -60,10 +57,9 @@ ISR(TIMER1_COMPA_vect) {
       : "r24", "r30", "r31");
   PORTB |= _BV(board::kProbeBit);
   PORTC &= static_cast<uint8_t>(~_BV(board::kEntryProbeBit));
-  if (controlled->phase == 0 && controlled->initialized) PORTB |= _BV(board::kOuterProbeBit);
+  if (state.phase == 0 && state.initialized) PORTB |= _BV(board::kOuterProbeBit);
   uint16_t frames[mbot::kJoints];
   mbot::mbot_read_sensors(frames);  // (hal/joint_step.S; board.h: PD2..PD7)
-  mbot::State& state = *controlled;
   mbot::stepper::begin_tick(state);
   if (state.running) {
     PORTC |= _BV(board::kStreamProbeBit);

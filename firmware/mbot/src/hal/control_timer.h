@@ -18,6 +18,10 @@ namespace control_timer {
 // interrupt's own entry and prologue (about 70) must fit, with a margin.
 constexpr uint16_t kSyncCycles = 512;
 
-void begin(mbot::State& state);
+// The controller's one state, whose tick this interrupt runs (a global: the interrupt reaches
+// every field at a fixed address, without a pointer).
+extern mbot::State state;
+
+void begin();
 
 }  // namespace control_timer
