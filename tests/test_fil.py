@@ -2,6 +2,7 @@
 the same loop in Python, and the control tick's budget."""
 
 import math
+import time
 
 import numpy as np
 import pytest
@@ -11,20 +12,14 @@ from mbotlib.controller import fil, firmware, protocol, sim
 from mbotlib.drive import DriveStepper, identified_parameters
 
 
-def _stream_script(t_knots, knots_deg, joint=1):
-    script = []
-    for k in range(1, len(t_knots)):
-        q = [0.0] * 6
-        q[joint - 1] = knots_deg[k]
-        script.append(protocol.segment_command(q, t_knots[k] - t_knots[k - 1],
-                                               more=k < len(t_knots) - 1) + "\n")
-    return script
-
-
 def _fil_and_python(t_knots, knots_deg, settle_ms=300.0):
+    """The knots streamed to the simulated controller through MBot (which sends each segment
+    again while the queue is full), then the same loop in Python on the reference the firmware
+    made of them."""
     pose = [knots_deg[0], 0, 0, 0, 0, 0]
-    run = sim.run_script(_stream_script(t_knots, knots_deg), pose=pose, trace=True,
-                         quiet_ms=settle_ms)
+    with sim.Simulator(pose=pose, trace=True) as run:
+        fil.run_stream(run.port, t_knots, knots_deg)
+        time.sleep(settle_ms * 1e-3)
     response = fil.fil_response(run.trace, 1)
     reference = fil.stream_reference(response.start_counts, knots_deg, t_knots)
     python = fil.firmware_loop(sim.harness_drives()[0], reference, response.theta0,

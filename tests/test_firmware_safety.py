@@ -56,7 +56,7 @@ def test_a_line_that_lost_bytes_never_runs():
     sent (a damaged ``b80.125`` must never become 8.000)."""
     rng = np.random.default_rng(12)
     overflows = oks = 0
-    with Simulator(plant="hold") as path, serial.Serial(path, 57600, timeout=0.05) as port:
+    with Simulator(plant="hold") as simulator, serial.Serial(simulator.port, 57600, timeout=0.05) as port:
         port.write(b";")
         _read_until(port, r"ok\r\n$")
         sent = {j: {0.0} for j in range(1, 7)}
@@ -69,13 +69,15 @@ def test_a_line_that_lost_bytes_never_runs():
                 lines.append(f"G4 a{joint} b{value:.3f};")
             port.write(b"G0;" + "".join(lines).encode() + b";")
             text = _read_until_quiet(port)
-            port.write(b"G5;")  # the sentinel, sent once the burst has been answered
+            # the sentinel, once the burst has been answered: a ';' ends a line that lost its own
+            # (it answers error:14), then G5
+            port.write(b";G5;")
             text += _read_until(port, r"\[offsets:[^\]]*\]\r\nok\r\n")
             replies = [line for line in text.split("\r\n") if protocol.is_terminal(line)]
             help_reply, burst_replies, sentinel = replies[0], replies[1:-1], replies[-1]
             assert help_reply == "ok" and sentinel == "ok"
             assert set(burst_replies) <= {"ok", "error:14 input overflow"}, burst_replies
-            assert len(burst_replies) <= len(lines) + 1
+            assert len(burst_replies) <= len(lines) + 2
             overflows += burst_replies.count("error:14 input overflow")
             oks += burst_replies.count("ok")
             port.write(b"?;")

@@ -177,8 +177,8 @@ class MBot:
     def segment(self, angles: Iterable[float], duration: float, more: bool = False) -> None:
         """G7 (extension): queue a linear segment of all six joints to ``angles`` [deg] over
         ``duration`` [s]; returns once it is queued.  While the controller's queue is full it
-        answers ``error:16`` at once; the segment is then sent again an outer period later
-        (the controller's flow control)."""
+        answers ``error:16`` at once, and the segment is sent again at once: the line itself
+        paces the retries (the controller's flow control)."""
         line = protocol.segment_command(angles, duration, more)
         while True:
             reply = protocol.parse_reply(self.send(line))
@@ -186,7 +186,6 @@ class MBot:
                 return
             if reply.error.code != protocol.QUEUE_FULL:
                 raise MBotError(line, reply.error)
-            time.sleep(protocol.OUTER_PERIOD)
 
     def stream(self, t: ArrayLike, q: ArrayLike) -> None:
         """Stream a sampled joint trajectory: from the current targets, through ``q[1:]``

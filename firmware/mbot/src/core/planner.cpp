@@ -90,7 +90,7 @@ Error move(State& s, const int32_t* targets_mdeg, uint8_t first, uint8_t count, 
   for (uint8_t j = 0; j < kJoints; ++j) {
     if (j >= first && j < first + count) {
       commanded[j] = mdeg_to_sub_counts(targets_mdeg[j - first]);
-      end[j] = aim(s.joint[j], commanded[j]);
+      end[j] = aim(s.joint[j], start[j], commanded[j]);
     }
     const int32_t distance = end[j] - start[j];
     if (distance > farthest) farthest = distance;
@@ -183,7 +183,7 @@ Error queue_segment(State& s, const int32_t* end_mdeg, int32_t duration_millis, 
   }
   Segment& slot = s.queue[s.head & kQueueMask];  // not visible to the tick until published
   for (uint8_t j = 0; j < kJoints; ++j) {
-    fill_linear(slot, j, start[j], aim(s.joint[j], mdeg_to_sub_counts(end_mdeg[j])), ticks);
+    fill_linear(slot, j, start[j], aim(s.joint[j], start[j], mdeg_to_sub_counts(end_mdeg[j])), ticks);
   }
   slot.ticks = static_cast<uint16_t>(ticks);
   slot.more = more;

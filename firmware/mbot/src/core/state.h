@@ -46,8 +46,8 @@ enum : uint8_t {
 // backstop [sub-counts, 0.25 deg].
 constexpr int32_t kHardLimitMarginSub = 2913;
 
-// Planned motion ends kLimitInsetSub inside a limit when its target is closer to it than that
-// (0.3 deg): the joint loops of §4.2 stop within about 0.3 deg of a profiled target under the
+// Planned motion toward a limit ends kLimitInsetSub inside it when its target is closer to it
+// than that (0.3 deg): the joint loops of §4.2 stop within about 0.3 deg of a profiled target under the
 // drives' friction (0.2 deg beyond it on joints 5-6, whose outer loop runs last),
 // and the plant angle stays within 0.1 deg of the limit.  The status reports the target as
 // commanded.
@@ -75,10 +75,15 @@ struct Joint {
   JointFault fault;      // latched (None: none)
 };
 
-// Where planned motion to `end` [sub-counts] ends (see kLimitInsetSub).
-inline int32_t aim(const Joint& joint, int32_t end) {
-  if (end >= joint.lower && end < joint.lower + kLimitInsetSub) return joint.lower + kLimitInsetSub;
-  if (end <= joint.upper && end > joint.upper - kLimitInsetSub) return joint.upper - kLimitInsetSub;
+// Where planned motion from `start` to `end` [sub-counts] ends (see kLimitInsetSub): inset
+// when it moves toward a limit and ends closer to it than that.
+inline int32_t aim(const Joint& joint, int32_t start, int32_t end) {
+  if (end < start && end >= joint.lower && end < joint.lower + kLimitInsetSub) {
+    return start < joint.lower + kLimitInsetSub ? start : joint.lower + kLimitInsetSub;
+  }
+  if (end > start && end <= joint.upper && end > joint.upper - kLimitInsetSub) {
+    return start > joint.upper - kLimitInsetSub ? start : joint.upper - kLimitInsetSub;
+  }
   return end;
 }
 
