@@ -114,6 +114,7 @@ struct State {
   volatile uint8_t epoch = 0;
   bool running = false;        // a segment is running
   bool finishing = false;      // the last sample of the running segment is in use
+  bool accel_pending = false;  // joints 4-6 of an accelerating segment still to step up
   uint16_t remaining = 0;      // outer periods left in the running segment
   Joint joint[kJoints];
   Segment queue[kSegmentQueueLength];

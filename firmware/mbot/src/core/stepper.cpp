@@ -8,7 +8,7 @@ void discard_stream(State& s) {
     for (Joint& joint : s.joint) joint.step.feedforward = 0;
   }
   s.tail = s.head;
-  s.running = s.finishing = false;
+  s.running = s.finishing = s.accel_pending = false;
   s.epoch = static_cast<uint8_t>(s.epoch + 1);
 }
 

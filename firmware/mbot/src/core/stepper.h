@@ -27,6 +27,13 @@ void discard_stream(State& s);  // stop where the reference is: no segment, no f
 
 // (Inline: they run once per tick, in the timer interrupt.)
 
+// The tick after step_stream(): the rest of an accelerating segment's step.
+inline void finish_accel(State& s) {
+  s.accel_pending = false;
+  Segment& segment = s.queue[s.tail & kQueueMask];
+  for (uint8_t j = kJoints / 2; j < kJoints; ++j) segment.step[j] += segment.accel[j];
+}
+
 // Start of an outer period: the streamed reference.
 inline void step_stream(State& s) {
   // The reference of sample k of a segment is start + step_0 + ... + step_(k-1), step_i =
@@ -36,10 +43,11 @@ inline void step_stream(State& s) {
   if (s.running && !s.finishing) {
     Segment& segment = s.queue[s.tail & kQueueMask];
     if (segment.accelerates) {
-      for (uint8_t j = 0; j < kJoints; ++j) {
-        s.joint[j].step.target += segment.step[j];
-        segment.step[j] += segment.accel[j];
-      }
+      for (uint8_t j = 0; j < kJoints; ++j) s.joint[j].step.target += segment.step[j];
+      // the steps of joints 1-3 grow now, those of 4-6 on the next tick (finish_accel):
+      // spread, so that neither tick is long
+      for (uint8_t j = 0; j < kJoints / 2; ++j) segment.step[j] += segment.accel[j];
+      s.accel_pending = true;
     } else {
       for (uint8_t j = 0; j < kJoints; ++j) s.joint[j].step.target += segment.step[j];
     }
@@ -118,6 +126,8 @@ inline void begin_tick(State& s) {
     discard_stream(s);
   } else if (s.phase == kOuterDivider - 1) {
     step_stream(s);
+  } else if (s.accel_pending) {
+    finish_accel(s);
   }
 }
 
