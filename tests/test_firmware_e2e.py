@@ -235,7 +235,7 @@ def test_stop_cuts_a_motion_short():
     lines = run_script(script, quiet_ms=300).output.splitlines()
     moving = protocol.parse_status(lines[5])
     status = protocol.parse_status(lines[7])
-    assert moving.state == "run" and np.all(moving.velocities > 50)
+    assert moving.state == "run" and np.all(moving.velocities > 10)  # (a profiled move)
     assert status.state == "stop"
     assert np.all((status.targets > 1) & (status.targets < 40))  # frozen mid-way
     assert np.allclose(status.positions, status.targets, atol=1.0)  # and holding there

@@ -186,7 +186,9 @@ def test_mbot_stop_stops_a_busy_controller(seed):
             started = time.monotonic()
             assert mbot_main(["--port", simulator.port, "--timeout", "1", "stop"]) == 0
             assert time.monotonic() - started < 0.5
-            protocol.parse_reply(bot.read_reply())  # the waiting G7's answer
+            # the ninth segment's answer (error:16 at once from a firmware that never waits) may
+            # have been flushed by the CLI's open of the port: start from a clean line
+            bot.synchronize()
             assert bot.status().state == "stop"
     trace = simulator.trace
     g7_end = _first_after(trace, ninth)

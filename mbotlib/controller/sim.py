@@ -306,7 +306,9 @@ def serial_load_script(rounds: int = 12) -> list[str]:
     for k in range(rounds):
         script.append(protocol.all_joints_command(poses[k % 3]) + "\n")
         script += [protocol.STATUS_QUERY + "\n"] * 4
-        script.append(protocol.segment_command([20 + k, 10, 10, 30, 30, 30], 0.0256) + "\n")
+        # (a segment the joints can stop at the end of: the firmware refuses one too fast
+        # into a limit)
+        script.append(protocol.segment_command([20 + k, 10, 10, 30, 30, 30], 0.256) + "\n")
         script += [protocol.STATUS_QUERY + "\n"] * 2
     return script
 
