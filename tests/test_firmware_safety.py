@@ -168,16 +168,15 @@ def test_a_full_queue_answers_at_once_and_status_always_answers(seed):
     assert run.report["simulated_s"] < 2.0
 
 
-@pytest.mark.parametrize("seed", range(6))
-def test_the_tick_never_overruns_under_hostile_traffic(seed):
+def test_the_tick_never_overruns_under_hostile_traffic():
     """Every command, malformed lines, garbage, real-time bytes anywhere (also mid-line),
-    status queries: the sampling instant stays on its 12,800-cycle grid (no overrun), and no
-    tick takes more than 200 µs."""
-    run = run_script(traffic.hostile_script(np.random.default_rng(400 + seed), 120), quiet_ms=5,
-                     timeout=120)
-    tick = run.tick_us()
+    status queries, over six seeds (the runs the Chapter 5 figures come from): the sampling
+    instant stays on its 12,800-cycle grid (no overrun), and no tick takes more than 200 µs."""
+    tick, runs = traffic.tick_under_hostile_traffic()
     assert tick["period_min"] == tick["period_max"] == 800.0
+    assert tick["spin_min"] > 0
     assert tick["duration_max"] <= 200.0, tick
-    status = protocol.parse_status([line for line in run.output.splitlines()
-                                    if line.startswith("<")][-1])
-    assert not status.flags & 4  # the firmware's own overrun flag
+    for run in runs:
+        status = protocol.parse_status([line for line in run.output.splitlines()
+                                        if line.startswith("<")][-1])
+        assert not status.flags & 4  # the firmware's own overrun flag

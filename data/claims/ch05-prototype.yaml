@@ -28,7 +28,8 @@ claims:
     rel: 0.0001
   status: reproduced
   note: 'Ours is the mean period between rising edges of the probe pin PB0, measured cycle-exactly in
-    simavr over 3.4 s of simulated time of continuous serial traffic (mbotlib.controller.sim.serial_load_script);
+    simavr over six deterministic runs of randomised hostile serial traffic (mbotlib.controller.traffic:
+    every command, malformed lines, random bytes, real-time bytes anywhere, status queries; seeds 400-405);
     here one ATmega328P runs all six joints (the thesis: two per joint-controller ATmega328).'
 - id: ch5.firmware.loop_period_range
   source: §5.3, p. 52
@@ -46,8 +47,9 @@ claims:
   status: reproduced
   note: The printed loop time is fixed; the tolerance is the 1 % jitter target of this work.  The timer
     interrupt waits until 512 cycles after the compare match and aligns to the cycle before it samples,
-    so the period is exactly 12,800 cycles whatever the main loop was doing (its longest critical section
-    is 363 cycles).
+    so the period is exactly 12,800 cycles whatever the main loop was doing (under the hostile traffic
+    the least margin it left was printed with the figures; no critical section of the main loop holds
+    a division).
 - id: ch5.firmware.outer_period
   source: Eq. (100), p. 50
   quantity: period of the outer (position) loop, between rising edges of the probe pin PB1, same run
@@ -62,15 +64,20 @@ claims:
 - id: ch5.firmware.tick_worst
   source: §4.1, p. 28; §5.3, p. 52
   quantity: worst-case duration of the control tick of all six joints (probe pin PB0 high) under continuous
-    serial traffic, against the 600~800 us latency the thesis gives for a joint controller's main loop
-    (two joints)
+    randomised hostile serial traffic, against the 600~800 us latency the thesis gives for a joint
+    controller's main loop (two joints)
   unit: us
   kind: upper-bound
   thesis: 800
   ours: 195.312
   tolerance: {}
   status: reproduced
-  note: 'Deterministic run on the simulated ATmega328P at 16 MHz (3,125 cycles); the target of this work
-    was 200 us.  Fixed-point difference equations (16 x 16-bit products, byte shifts, no division or float),
-    the six joints in assembly, the outer loops staggered over the ticks.  Before: 698 us worst (issue
-    6).'
+  note: 'The worst over six deterministic runs on the simulated ATmega328P at 16 MHz of randomised
+    hostile traffic (mbotlib.controller.traffic.hostile_script, seeds 400-405: every command in and out
+    of the limits, malformed lines, random bytes, the real-time bytes anywhere, status queries;
+    tests/test_firmware_safety.py asserts <= 200 us and no overrun); the target of this work was 200
+    us.  Fixed-point difference equations (16 x 16-bit products, byte shifts, no division or float),
+    the six joints in assembly, the outer loops staggered over the ticks, the streamed reference and
+    the hard-limit checks spread over the ticks that have room.  Before: 698 us worst with the first
+    firmware; 225-228 us under this traffic with the firmware before the limit and stop rework, whose
+    reset and stop paths ran in the tick (and one seed of six overran: period 798.5-801.5 us).'

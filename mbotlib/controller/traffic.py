@@ -75,3 +75,31 @@ def hostile_script(rng: np.random.Generator, count: int) -> list[str]:
             text = text[:at] + byte + text[at:]
         chunks.append(text + ("\n" if rng.random() < 0.7 else ""))
     return chunks + ["~\n", "\x18\n", protocol.STATUS_QUERY + "\n"]
+
+
+#: The seeds and length of the hostile traffic under which the tick figures are measured.
+TICK_SEEDS = tuple(range(400, 406))
+TICK_CHUNKS = 120
+
+
+def tick_under_hostile_traffic(seeds: tuple[int, ...] = TICK_SEEDS,
+                               count: int = TICK_CHUNKS) -> tuple[dict[str, float], list]:
+    """The control tick over one deterministic harness run per seed of :func:`hostile_script`
+    (``count`` chunks each): the worst of every figure of :func:`mbotlib.controller.sim.tick_us`
+    (the least period and margin, the greatest period and durations, the mean of the means),
+    and the runs."""
+    from .sim import run_script
+
+    runs = [run_script(hostile_script(np.random.default_rng(seed), count), quiet_ms=5,
+                       timeout=120) for seed in seeds]
+    figures = [run.tick_us() for run in runs]
+    combined = {}
+    for key in figures[0]:
+        values = [f[key] for f in figures]
+        if key.endswith("_mean"):
+            combined[key] = float(np.mean(values))
+        elif key.endswith("_min"):
+            combined[key] = float(min(values))
+        else:
+            combined[key] = float(max(values))
+    return combined, runs
