@@ -56,7 +56,8 @@ claims:
     a division).
 - id: ch5.firmware.outer_period
   source: §4.2.2, Eq. (100), p. 44
-  quantity: period of the outer (position) loop, between rising edges of the probe pin PB1, same run
+  quantity: period of the outer (position) loop, the longest between rising edges of the probe pin PB1,
+    same runs (a reset, Ctrl-X, restarts the outer period, so a shorter one follows it)
   unit: us
   kind: number
   thesis: 3200
@@ -69,24 +70,24 @@ claims:
 - id: ch5.firmware.tick_worst
   source: §4.1, p. 28; §5.3, p. 52
   quantity: worst-case duration of the control tick of all six joints (probe pin PB0 high) under continuous
-    randomised hostile serial traffic, against the 600~800 us latency the thesis gives for a joint
-    controller's main loop (two joints)
+    randomised hostile serial traffic, against the 600~800 us latency the thesis gives for a joint controller's
+    main loop (two joints)
   unit: us
   kind: upper-bound
   thesis: 800
-  ours: 195.312
+  ours: 197.875
   tolerance: {}
   status: reproduced
   evidence: companion
-  note: 'The worst over six deterministic runs on the simulated ATmega328P at 16 MHz of randomised
-    hostile traffic (mbotlib.controller.traffic.hostile_script, seeds 400-405: every command in and out
-    of the limits, malformed lines, random bytes, the real-time bytes anywhere, status queries;
-    tests/test_firmware_safety.py asserts <= 200 us and no overrun); the target of this work was 200
-    us.  Fixed-point difference equations (16 x 16-bit products, byte shifts, no division or float),
-    the six joints in assembly, the outer loops staggered over the ticks, the streamed reference and
-    the hard-limit checks spread over the ticks that have room.  Before: 698 us worst with the first
-    firmware; 225-228 us under this traffic with the firmware before the limit and stop rework, whose
-    reset and stop paths ran in the tick (and one seed of six overran: period 798.5-801.5 us).'
+  note: 'The worst over six deterministic runs on the simulated ATmega328P at 16 MHz of randomised hostile
+    traffic (mbotlib.controller.traffic.hostile_script, seeds 400-405: every command in and out of the
+    limits, malformed lines, random bytes, the real-time bytes anywhere, status queries; tests/test_firmware_safety.py
+    asserts <= 200 us and no overrun); the target of this work was 200 us.  Fixed-point difference equations
+    (16 x 16-bit products, byte shifts, no division or float), the six joints in assembly, the outer loops
+    staggered over the ticks, the streamed reference and the hard-limit checks spread over the ticks that
+    have room.  Before: 698 us worst with the first firmware; 225-228 us under this traffic with the firmware
+    before the limit and stop rework, whose reset and stop paths ran in the tick (and one seed of six
+    overran: period 798.5-801.5 us).'
 - id: ch5.driver.stall_current
   source: §5.3, p. 52
   quantity: stall current of one motor at the 5 V drive supply, V/R_a, against the motor driver IC's 0.6
