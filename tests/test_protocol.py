@@ -45,8 +45,20 @@ def test_replies():
             protocol.parse_reply(bad)
 
 
+def test_limit_fault_and_the_detail_of_error_9():
+    status = protocol.parse_status(
+        "<fault|pos:179.000,1,1,1,1,1|tgt:179.000,1,1,1,1,1|vel:0,0,0,0,0,0|flags:144|sensor:0"
+        "|fault:4,0,0,0,0,0|link:0|queue:0>")
+    assert status.state == "fault" and status.faulty_joints == []
+    assert status.fault_detail == {1: "beyond limit"}
+    assert status.flag_names == ["calibration default", "limit fault"]
+    reply = protocol.parse_reply("error:9 joint limit (joint 4 upper 90.000 at speed)\r\n")
+    assert reply.error.code == 9 and reply.error.message == "joint limit"
+    assert protocol.parse_reply("error:16 queue full\r\n").error.code == protocol.QUEUE_FULL
+
+
 def test_error_table_is_complete():
-    assert sorted(protocol.ERRORS) == list(range(1, 15))
+    assert sorted(protocol.ERRORS) == list(range(1, 17))
     assert all(e.message and e.meaning for e in protocol.ERRORS.values())
 
 
@@ -65,7 +77,7 @@ def test_status():
                               "|link:0|queue:0>")
     with pytest.raises(ProtocolError):  # a fault kind the firmware does not have
         protocol.parse_status("<run|pos:1,2,3,4,5,6|tgt:1,2,3,4,5,6|vel:1,2,3,4,5,6|flags:0|sensor:0"
-                              "|fault:0,0,4,0,0,0|link:0|queue:0>")
+                              "|fault:0,0,5,0,0,0|link:0|queue:0>")
     with pytest.raises(ProtocolError):
         protocol.parse_status("<dancing|pos:1,2,3,4,5,6|tgt:1,2,3,4,5,6|vel:1,2,3,4,5,6|flags:0|sensor:0"
                               "|fault:0,0,0,0,0,0|link:0|queue:0>")
