@@ -140,7 +140,7 @@ claims:
   unit: rad
   kind: number
   thesis: 0.008
-  ours: 0.006633
+  ours: 0.006327
   tolerance:
     rel: 0.25
   status: reproduced
