@@ -82,16 +82,16 @@ TICK_SEEDS = tuple(range(400, 406))
 TICK_CHUNKS = 120
 
 
-def tick_under_hostile_traffic(seeds: tuple[int, ...] = TICK_SEEDS,
-                               count: int = TICK_CHUNKS) -> tuple[dict[str, float], list]:
+def tick_under_hostile_traffic(seeds: tuple[int, ...] = TICK_SEEDS, count: int = TICK_CHUNKS,
+                               controller: str = "redesign") -> tuple[dict[str, float], list]:
     """The control tick over one deterministic harness run per seed of :func:`hostile_script`
-    (``count`` chunks each): the worst of every figure of :func:`mbotlib.controller.sim.tick_us`
+    (``count`` chunks each) on the firmware built with ``controller``'s gains: the worst of every figure of :func:`mbotlib.controller.sim.tick_us`
     (the least period and margin, the greatest period and durations, the mean of the means),
     and the runs."""
     from .sim import run_script
 
     runs = [run_script(hostile_script(np.random.default_rng(seed), count), quiet_ms=5,
-                       timeout=120) for seed in seeds]
+                       timeout=120, controller=controller) for seed in seeds]
     figures = [run.tick_us() for run in runs]
     combined = {}
     for key in figures[0]:
