@@ -32,7 +32,9 @@ def _fil_and_python(t_knots, knots_deg, settle_ms=300.0):
         run = sim.run_script(_stream_script(t_knots, knots_deg), pose=pose, trace=True,
                              quiet_ms=settle_ms, controller="thesis")
     else:
-        with sim.Simulator(pose=pose, trace=True, controller="thesis") as run:
+        # (in real time: the host resends a segment the full queue refused within a byte time
+        # or two of the line, which a faster simulation would outrun)
+        with sim.Simulator(pose=pose, trace=True, controller="thesis", speed=1.0) as run:
             fil.run_stream(run.port, t_knots, knots_deg)
             time.sleep(settle_ms * 1e-3)
     response = fil.fil_response(run.trace, 1)

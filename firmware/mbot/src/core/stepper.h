@@ -157,10 +157,11 @@ inline uint8_t end_tick(State& s) {
     acquire(s);
   } else {
     // (a faulted joint is not driven and not checked)
-    // the two joints of this tick's outer loops: each joint every 3.2 ms (constant indices:
-    // the AVR addresses each joint directly)
+    // two joints a tick, each every 3.2 ms: joints 1-2 on the stream's tick, 3-4 and 5-6 with
+    // their outer loops (the tick after the stream's finishes an accelerating step; constant
+    // indices: the AVR addresses each joint directly)
     switch (s.phase) {
-      case 0: check_limit(s, 0, 0x01); check_limit(s, 1, 0x02); break;
+      case 3: check_limit(s, 0, 0x01); check_limit(s, 1, 0x02); break;
       case 1: check_limit(s, 2, 0x04); check_limit(s, 3, 0x08); break;
       case 2: check_limit(s, 4, 0x10); check_limit(s, 5, 0x20); break;
       default: break;
