@@ -75,7 +75,7 @@ claims:
   unit: us
   kind: upper-bound
   thesis: 800
-  ours: 197.875
+  ours: 198.75
   tolerance: {}
   status: reproduced
   evidence: companion

@@ -301,7 +301,7 @@ TEST(a_joint_beyond_the_hard_margin_in_motion_latches_a_limit_fault) {
   uint16_t dac[6];
   bench.ticks(16, kZero, dac);
   const double beyond[6] = {0, 45.5, 0, 0, 0, 0};  // (a drive that ran away)
-  bench.ticks(4, beyond, dac);
+  bench.ticks(8, beyond, dac);  // (each joint is checked once an outer period)
   const std::string status = status_of(bench);
   CHECK(status.find("<fault|") == 0 && status.find("|fault:0,4,0,0,0,0|") != std::string::npos);
   CHECK(status.find("|queue:0>") != std::string::npos);  // the others stop
