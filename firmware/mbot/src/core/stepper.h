@@ -92,6 +92,7 @@ inline void check_limit(State& s, uint8_t j, uint8_t bit) {
                           (kSensorCounts - 1);
   if (inside > joint.limit_span_counts) {
     s.limit_faults |= bit;
+    s.flags |= kFlagLimitFault;
     if (joint.fault == JointFault::None) joint.fault = JointFault::Limit;
   }
 }
@@ -170,10 +171,9 @@ inline uint8_t end_tick(State& s) {
     if (s.faults() != faults_before) discard_stream(s);
     s.phase = static_cast<uint8_t>(s.phase + 1 == kOuterDivider ? 0 : s.phase + 1);
   }
-  uint8_t flags = static_cast<uint8_t>(s.flags & ~(kFlagSaturated | kFlagSensorFault | kFlagLimitFault));
-  if (s.saturated) flags |= kFlagSaturated;
-  if (s.sensor_faults) flags |= kFlagSensorFault;
-  if (s.limit_faults) flags |= kFlagLimitFault;
+  // (the fault flags are set as their latches are, and cleared with them by a reset)
+  uint8_t flags = static_cast<uint8_t>(s.saturated ? s.flags | kFlagSaturated : s.flags & ~kFlagSaturated);
+  if (s.bad) flags |= kFlagSensorFault;
   s.flags = flags;
   s.tick_count = static_cast<uint8_t>(s.tick_count + 1);
   return s.bad;
