@@ -1,4 +1,4 @@
-"""Chapter 4 controller design on top of python-control, and the cascaded-loop simulator.
+"""Chapter 4 controller design on top of python-control.
 
 * Requirements: the formulas of Eq. (52)–(63) (:func:`inner_loop_requirements`,
   :func:`outer_loop_requirements`).
@@ -8,18 +8,16 @@
   (Eq. (94)–(96)), :func:`gain_for_rise_time` (Fig. 4.8), :func:`outer_loop_plant`
   (Eq. (97)), :func:`thesis_cascade` (Eq. (96), (98)–(100)).
 * Implementation: :class:`DifferenceEquation` (Eq. (101)–(102)).
-* Stability in the small: :func:`velocity_loop` (Eq. (101) around the sampled drive).
-* Simulation: :func:`simulate_cascade`, the cascaded position/velocity loop around a
-  :class:`mbotlib.drive.Drive`, continuous or multirate discrete, with optional voltage
-  saturation, friction, load torque, angle quantization and velocity-from-angle (filtered as
-  §5.4 describes, :class:`VelocityFilter`).
+* The velocity estimate of §5.4: :class:`VelocityFilter`; stability in the small:
+  :func:`velocity_loop` (Eq. (101) around the sampled drive).
+
+The time-domain simulation of the cascade is :mod:`mbotlib.simulation`.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from fractions import Fraction
 from typing import NamedTuple
 
 import control as ct
@@ -28,7 +26,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
 from .data import scalar
-from .drive import Drive, DriveStepper
+from .drive import Drive
 
 Array = NDArray[np.float64]
 
@@ -259,19 +257,14 @@ class DifferenceEquation:
         b = list(self.b) + [0.0] * (len(self.a) - len(self.b))
         return ct.tf(b, list(self.a), self.dt)
 
+    def recursion(self) -> Recursion:
+        """The recursion with zero history, to be run one sample at a time."""
+        return Recursion(self)
+
     def iterate(self, e: ArrayLike) -> Array:
         """Run the recursion sample by sample on the error sequence ``e`` (zero history)."""
-        e_hist = [0.0] * len(self.b)
-        u_hist = [0.0] * (len(self.a) - 1)
-        out = []
-        for ek in np.asarray(e, dtype=float).ravel().tolist():
-            e_hist = [ek] + e_hist[:-1]
-            uk = sum(bi * ei for bi, ei in zip(self.b, e_hist, strict=True)) - sum(
-                ai * ui for ai, ui in zip(self.a[1:], u_hist, strict=True))
-            if u_hist:
-                u_hist = [uk] + u_hist[:-1]
-            out.append(uk)
-        return np.array(out)
+        recursion = self.recursion()
+        return np.array([recursion(ek) for ek in np.asarray(e, dtype=float).ravel().tolist()])
 
     def __str__(self) -> str:
         terms = [f"{b:+.6g}·e[k{-i if i else ''}]".replace("k0", "k") for i, b in
@@ -280,40 +273,12 @@ class DifferenceEquation:
         return "u[k] = " + " ".join(terms).lstrip("+")
 
 
-# --- the cascaded-loop simulator -------------------------------------------------------
+class Recursion:
+    """The state of a :class:`DifferenceEquation` (its last inputs and outputs), advanced one
+    sample per call."""
 
-@dataclass(frozen=True)
-class CascadeResponse:
-    """Trajectories of a cascade simulation on its integration grid (output shaft, SI).
-
-    ``voltage`` is what the drive receives over ``[time[j], time[j+1])`` (after
-    saturation), ``command`` the velocity controller's output before it.
-    """
-
-    time: Array
-    theta_ref: Array
-    omega_ref: Array
-    theta: Array
-    omega: Array
-    omega_command: Array
-    command: Array
-    voltage: Array
-    current: Array
-
-    @property
-    def position_error(self) -> Array:
-        return self.theta_ref - self.theta
-
-    @property
-    def velocity_error(self) -> Array:
-        return self.omega_ref - self.omega
-
-
-class _Filter:
-    """A difference equation iterated one sample at a time inside the simulator."""
-
-    def __init__(self, equation: DifferenceEquation, steps: int) -> None:
-        self.b, self.a, self.steps = list(equation.b), list(equation.a[1:]), steps
+    def __init__(self, equation: DifferenceEquation) -> None:
+        self.b, self.a = list(equation.b), list(equation.a[1:])
         self.e = [0.0] * len(self.b)
         self.u = [0.0] * len(self.a)
 
@@ -326,10 +291,13 @@ class _Filter:
         return uk
 
     def hold_output(self, uk: float) -> None:
-        """Replace the remembered latest output (anti-windup by clamping the state)."""
+        """Replace the remembered latest output ``u[k-1]`` (anti-windup by clamping the state,
+        as the firmware does)."""
         if self.u:
             self.u[0] = uk
 
+
+# --- the velocity estimate of §5.4 ----------------------------------------------------
 
 @dataclass(frozen=True)
 class VelocityFilter:
@@ -371,165 +339,3 @@ def velocity_loop(drive: Drive, controller: ct.TransferFunction,
         return ct.feedback(controller * speed, 1)
     estimate = ct.c2d(drive.position_tf(), dt, "zoh") * velocity_filter.tf(dt)
     return ct.minreal(speed * ct.feedback(controller, estimate), verbose=False)
-
-
-class _VelocityEstimate:
-    """A :class:`VelocityFilter` run one sample at a time inside the simulator."""
-
-    def __init__(self, spec: VelocityFilter) -> None:
-        self.alpha, self.window = spec.low_pass, [0.0] * int(spec.average)
-        self.y = 0.0
-        self.next = 0
-
-    def __call__(self, difference_rate: float) -> float:
-        self.y += self.alpha * (difference_rate - self.y)
-        self.window[self.next] = self.y
-        self.next = (self.next + 1) % len(self.window)
-        return sum(self.window) / len(self.window)
-
-
-def _ticks(period: Fraction, step: Fraction, name: str) -> int:
-    ratio = period / step
-    if ratio.denominator != 1:
-        raise ValueError(f"the {name} period {float(period)} s is not a multiple of the "
-                         f"integration step {float(step)} s")
-    return int(ratio)
-
-
-def _as_fraction(seconds: float) -> Fraction:
-    return Fraction(round(seconds * 1e9), 10**9)  # nanosecond resolution
-
-
-def _controller(sys: ct.TransferFunction | float, step: Fraction, name: str) -> _Filter:
-    if not isinstance(sys, ct.LTI):
-        sys = ct.tf([float(sys)], [1])
-    if sys.ninputs != 1 or sys.noutputs != 1:
-        raise ValueError(f"the {name} controller must be SISO")
-    if sys.isdtime(strict=True):
-        return _Filter(DifferenceEquation.from_tf(sys),
-                       _ticks(_as_fraction(sys.dt), step, name))
-    return _Filter(DifferenceEquation.from_tf(ct.c2d(sys, float(step), "tustin")), 1)
-
-
-def simulate_cascade(drive: Drive, cascade: Cascade, t: ArrayLike, theta_ref: ArrayLike,
-                     omega_ref: ArrayLike | None = None, *, feedforward: bool = True,
-                     voltage_limit: float | None = None, friction: bool = False,
-                     load_torque: ArrayLike | None = None,
-                     angle_resolution: float | None = None,
-                     velocity_from_angle: bool = False,
-                     velocity_filter: VelocityFilter | None = None, anti_windup: bool = True,
-                     compute_delay: float = 0.0, theta0: float | None = None,
-                     step: float | None = None) -> CascadeResponse:
-    """Simulate the cascaded position/velocity loop of §4.2 tracking a sampled reference.
-
-    Per sample of the position controller ``C_2``: ``ω_cmd = C_2(θ_ref - θ) + ω_ref``
-    (``omega_ref``, when given, is the reference speed: fed forward unless
-    ``feedforward`` is False, and the reference of :attr:`CascadeResponse.velocity_error`);
-    per sample of ``C_1``:
-    ``v = sat(C_1(ω_cmd - ω))``, held until the next sample (ZOH).  Both are updated at
-    the same instant when their samples coincide, position first.
-
-    ``t``, ``theta_ref`` [rad], ``omega_ref`` [rad/s] and ``load_torque`` [N m, output
-    shaft] are sampled arrays, linearly interpolated onto the integration grid from
-    ``t[0]`` to ``t[-1]``.  The drive starts at rest at ``theta0`` (default
-    ``theta_ref[0]``; ``theta0=0`` with a constant reference of 1 is a unit step).
-
-    A discrete controller runs at its own ``dt``; a continuous one is emulated by Tustin
-    at the integration ``step`` (default: at most 50 µs dividing both controller periods,
-    10 µs when a controller is continuous).  Options: ``voltage_limit`` saturates the
-    drive voltage at ±limit (the 5 V supply); ``friction`` adds Coulomb friction and
-    stiction (:class:`mbotlib.drive.DriveStepper`); ``angle_resolution`` quantizes the
-    measured angle; ``velocity_from_angle`` measures the speed as the backward difference
-    of the measured angle over the velocity period (a discrete velocity controller only),
-    filtered by ``velocity_filter`` (§5.4, :class:`VelocityFilter`; default none);
-    ``anti_windup`` (default) stores the saturated voltage as the velocity controller's
-    ``u[k-1]``, as the firmware does (``firmware/mbot/src/core/controller.h``); with
-    ``anti_windup=False`` the recursion of Eq. (101) as printed keeps its unsaturated output,
-    winds up, and large steps limit-cycle at the 5 V supply; ``compute_delay`` delays each
-    new voltage by a multiple of the step.
-    """
-    t = np.asarray(t, dtype=float)
-    theta_ref = np.asarray(theta_ref, dtype=float)
-    if t.ndim != 1 or t.size < 2 or np.any(np.diff(t) <= 0):
-        raise ValueError("t must be a strictly increasing 1-D array of at least 2 samples")
-    signals = {"theta_ref": theta_ref, "omega_ref": omega_ref, "load_torque": load_torque}
-    for name, values in signals.items():
-        if values is not None:
-            values = np.asarray(values, dtype=float)
-            if values.shape != t.shape or not np.all(np.isfinite(values)):
-                raise ValueError(f"{name} must be finite and match t's shape {t.shape}")
-    if voltage_limit is not None and not voltage_limit > 0:
-        raise ValueError(f"voltage_limit must be > 0, got {voltage_limit}")
-    if angle_resolution is not None and not angle_resolution > 0:
-        raise ValueError(f"angle_resolution must be > 0, got {angle_resolution}")
-
-    periods = [float(c.dt) for c in cascade if isinstance(c, ct.LTI) and c.isdtime(strict=True)]
-    if step is None:
-        base = 10e-6 if len(periods) < 2 else 50e-6
-        common = _as_fraction(periods[0]) if periods else _as_fraction(base)
-        for period in periods[1:]:
-            other = _as_fraction(period)
-            common = Fraction(math.gcd(common.numerator * other.denominator,
-                                       other.numerator * common.denominator),
-                              common.denominator * other.denominator)
-        h = common / math.ceil(common / _as_fraction(base))
-    else:
-        h = _as_fraction(step)
-        if h <= 0:
-            raise ValueError(f"step must be > 0, got {step}")
-    position = _controller(cascade.position, h, "position")
-    velocity = _controller(cascade.velocity, h, "velocity")
-    if velocity_from_angle and not (isinstance(cascade.velocity, ct.LTI)
-                                    and cascade.velocity.isdtime(strict=True)):
-        raise ValueError("velocity_from_angle needs a discrete velocity controller")
-    if velocity_filter is not None and not velocity_from_angle:
-        raise ValueError("velocity_filter filters the speed from the angle: "
-                         "it needs velocity_from_angle=True")
-    estimate = _VelocityEstimate(velocity_filter or VelocityFilter())
-    delay = _ticks(_as_fraction(compute_delay), h, "compute delay") if compute_delay else 0
-    if delay >= velocity.steps and compute_delay:
-        raise ValueError("compute_delay must be shorter than the velocity period")
-
-    dt = float(h)
-    n = int(math.floor((t[-1] - t[0]) / dt + 1e-9)) + 1
-    grid = t[0] + dt * np.arange(n)
-    ref = np.interp(grid, t, theta_ref)
-    speed_ref = (np.zeros(n) if omega_ref is None
-                 else np.interp(grid, t, np.asarray(omega_ref, dtype=float)))
-    ff = speed_ref if feedforward else np.zeros(n)
-    load = np.zeros(n) if load_torque is None else np.interp(grid, t, np.asarray(load_torque,
-                                                                                 float))
-    start = float(ref[0]) if theta0 is None else float(theta0)
-    stepper = DriveStepper(drive, dt, friction=friction, theta0=start)
-    limit = math.inf if voltage_limit is None else float(voltage_limit)
-    quantum = angle_resolution
-
-    def measure() -> float:
-        return stepper.theta if quantum is None else quantum * round(stepper.theta / quantum)
-
-    rows: list[tuple[float, ...]] = []
-    omega_cmd = command = applied = 0.0
-    pending: tuple[int, float] | None = None
-    last_angle = measure()
-    ref_list, ff_list, load_list = ref.tolist(), ff.tolist(), load.tolist()
-    for j in range(n):
-        if j % position.steps == 0:
-            omega_cmd = position(ref_list[j] - measure()) + ff_list[j]
-        if j % velocity.steps == 0:
-            if velocity_from_angle:
-                angle = measure()
-                speed = estimate((angle - last_angle) / (velocity.steps * dt))
-                last_angle = angle
-            else:
-                speed = stepper.omega
-            command = velocity(omega_cmd - speed)
-            clamped = max(-limit, min(limit, command))
-            if anti_windup:
-                velocity.hold_output(clamped)
-            pending = (j + delay, clamped)
-        if pending is not None and j >= pending[0]:
-            applied, pending = pending[1], None
-        rows.append((stepper.theta, stepper.omega, omega_cmd, command, applied,
-                     stepper.current))
-        stepper.advance(applied, load_list[j])
-    return CascadeResponse(grid, ref, speed_ref, *np.array(rows).T)

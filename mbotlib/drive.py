@@ -8,7 +8,7 @@
   state-space model that the simulators step.
 * :class:`DriveStepper` advances the drive by exact zero-order-hold steps, with optional
   Coulomb friction and stiction (a Karnopp stick–slip model); :func:`simulate_drive` runs
-  it open loop (Fig. 4.4), :func:`mbotlib.control.simulate_cascade` in the cascaded loop.
+  it open loop (Fig. 4.4), :func:`mbotlib.simulation.simulate_cascade` in the cascaded loop.
 
 Conventions: the motor-side speed ``omega_m`` and current ``i_a`` are the states; the
 outputs are the output-shaft (gear-side) angle ``theta = theta_m / K_r`` and speed.

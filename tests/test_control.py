@@ -1,4 +1,4 @@
-"""Controller design helpers, difference equations and the cascaded-loop simulator."""
+"""Controller design helpers, difference equations, the velocity filter and loop."""
 
 import control as ct
 import numpy as np
@@ -73,103 +73,20 @@ def test_difference_equation_of_the_thesis_lag():
         DifferenceEquation((1.0,), (2.0, 1.0), TI)
 
 
-def _closed_loop(plant, cascade):
-    """The cascade closed by python-control (single rate or continuous)."""
-    p = plant.state_space()[:2, 0]
-    dt = cascade.velocity.dt
-    if dt:
-        p = ct.c2d(p, dt, "zoh")
-    p = ct.ss(p, inputs="v", outputs=["theta", "omega"], name="P")
-    vel = ct.ss(cascade.velocity, inputs="ew", outputs="v", name="C1")
-    pos = ct.ss(cascade.position, inputs="et", outputs="wc", name="C2")
-    s1 = ct.summing_junction(["wc", "-omega"], "ew", dt=dt)
-    s2 = ct.summing_junction(["r", "-theta"], "et", dt=dt)
-    return ct.interconnect([p, vel, pos, s1, s2], inputs="r", outputs="theta")
-
-
-def test_cascade_discrete_single_rate_is_exact(plant):
-    cascade = control.thesis_cascade(TI, TI)
-    t = np.array([0.0, 0.1])
-    r = control.simulate_cascade(plant, cascade, t, np.ones(2), theta0=0.0)
-    k = np.arange(0, 0.1, TI)
-    exact = ct.forced_response(_closed_loop(plant, cascade), T=k, U=np.ones_like(k)).outputs
-    np.testing.assert_allclose(r.theta[::16][: k.size], exact, atol=1e-9)
-
-
-def test_cascade_continuous_matches_python_control(plant):
-    cascade = control.thesis_cascade()
-    t = np.array([0.0, 0.1])
-    r = control.simulate_cascade(plant, cascade, t, np.ones(2), theta0=0.0)
-    exact = ct.step_response(_closed_loop(plant, cascade), T=r.time).outputs
-    np.testing.assert_allclose(r.theta, exact, atol=1e-3)
-
-
-def test_cascade_multirate_saturation_and_friction(plant):
-    t = np.array([0.0, 2.0])
-    cascade = control.thesis_cascade(TI, TO)
-    r = control.simulate_cascade(plant, cascade, t, 0.1 * np.ones(2), theta0=0.0,
-                                 voltage_limit=5.0, friction=True)  # anti-windup: the default
-    assert r.time[1] == pytest.approx(50e-6)
-    ticks = r.omega_command[: r.time.size // 64 * 64].reshape(-1, 64)
-    assert np.all(ticks == ticks[:, :1])  # the position loop updates every 3.2 ms only
-    assert np.max(np.abs(r.voltage)) == pytest.approx(5.0)
-    assert np.max(np.abs(r.command)) > 5.0  # the command saturates
-    assert abs(r.position_error[-1]) < 1e-4
-    wound = control.simulate_cascade(plant, cascade, t, 0.1 * np.ones(2), theta0=0.0,
-                                     voltage_limit=5.0, friction=True, anti_windup=False)
-    assert np.max(np.abs(wound.position_error[-4000:])) > 0.1  # Eq. (101) as printed winds up
-
-
-def test_cascade_sensor_options_and_delay(plant):
-    t = np.linspace(0, 0.2, 201)
-    ref = 0.2 * np.minimum(t / 0.1, 1.0)
-    cascade = control.thesis_cascade(TI, TO)
-    base = control.simulate_cascade(plant, cascade, t, ref)
-    sensed = control.simulate_cascade(plant, cascade, t, ref, angle_resolution=2 * np.pi / 2**14,
-                                      velocity_from_angle=True)
-    assert abs(sensed.theta[-1] - base.theta[-1]) < 2e-3
-    delayed = control.simulate_cascade(plant, cascade, t, ref, compute_delay=200e-6)
-    first = np.argmax(base.voltage != 0)
-    assert np.argmax(delayed.voltage != 0) == first + 4
-
-
-def test_cascade_rejects_bad_input(plant):
-    cascade = control.thesis_cascade(TI, TO)
-    t = np.array([0.0, 0.1])
-    with pytest.raises(ValueError, match="not a multiple"):
-        control.simulate_cascade(plant, cascade, t, np.ones(2), step=30e-6)
-    with pytest.raises(ValueError, match="match t's shape"):
-        control.simulate_cascade(plant, cascade, t, np.ones(3))
-    with pytest.raises(ValueError, match="strictly increasing"):
-        control.simulate_cascade(plant, cascade, np.array([0.0, 0.0]), np.ones(2))
-    with pytest.raises(ValueError, match="voltage_limit"):
-        control.simulate_cascade(plant, cascade, t, np.ones(2), voltage_limit=-5)
-    with pytest.raises(ValueError, match="discrete velocity controller"):
-        control.simulate_cascade(plant, control.thesis_cascade(), t, np.ones(2),
-                                 velocity_from_angle=True)
-    with pytest.raises(ValueError, match="1-D of equal length"):
-        control.response_metrics([0, 1], [0, 1, 2])
-
-
-def test_velocity_filter(plant):
-    """§5.4's filtered difference: a ramp's speed after the low-pass and the moving average."""
+def test_velocity_filter_rejects_bad_constants():
     with pytest.raises(ValueError):
         control.VelocityFilter(low_pass=0.0)
     with pytest.raises(ValueError):
         control.VelocityFilter(average=0)
-    t = np.linspace(0, 0.2, 201)
-    ref = 0.2 * np.minimum(t / 0.1, 1.0)
-    cascade = control.thesis_cascade(TI, TO)
-    with pytest.raises(ValueError, match="velocity_from_angle"):
-        control.simulate_cascade(plant, cascade, t, ref,
-                                 velocity_filter=control.VelocityFilter(0.5, 4))
-    plain = control.simulate_cascade(plant, cascade, t, ref, velocity_from_angle=True)
-    same = control.simulate_cascade(plant, cascade, t, ref, velocity_from_angle=True,
-                                    velocity_filter=control.VelocityFilter())
-    np.testing.assert_array_equal(plain.theta, same.theta)  # (1, 1) is the plain difference
-    filtered = control.simulate_cascade(plant, cascade, t, ref, velocity_from_angle=True,
-                                        velocity_filter=control.VelocityFilter(0.5, 4))
-    assert np.abs(filtered.theta - plain.theta).max() > 1e-4  # the lag changes the loop
+
+
+def test_recursion_holds_its_output_and_matches_iterate(rng):
+    eq = DifferenceEquation.from_tf(control.thesis_cascade(TI).velocity)
+    e = rng.normal(size=50)
+    recursion = eq.recursion()
+    np.testing.assert_array_equal([recursion(ek) for ek in e.tolist()], eq.iterate(e))
+    recursion.hold_output(5.0)
+    assert recursion.u[0] == 5.0
 
 
 def test_velocity_loop_in_the_small(plant):
@@ -186,3 +103,8 @@ def test_velocity_loop_in_the_small(plant):
     assert ct.dcgain(filtered) == pytest.approx(ct.dcgain(exact), rel=1e-6)
     with pytest.raises(ValueError, match="discrete"):
         control.velocity_loop(plant, control.thesis_cascade().velocity)
+
+
+def test_response_metrics_rejects_mismatched_samples():
+    with pytest.raises(ValueError, match="1-D of equal length"):
+        control.response_metrics([0, 1], [0, 1, 2])

@@ -27,7 +27,7 @@ from functools import cache
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .. import control
+from .. import control, simulation
 from . import protocol
 from .client import MBot
 from ..drive import Drive
@@ -250,8 +250,8 @@ def fil_response(trace: Trace, joint: int = 1) -> FilResponse:
 
 def firmware_loop(drive: Drive, reference: StreamReference, theta0: float,
                   compute_delay: float, duration: float | None = None,
-                  step: float = PLANT_STEP, ideal_sensor: bool = False) -> control.CascadeResponse:
-    """The firmware's loop in Python (:func:`mbotlib.control.simulate_cascade`): its
+                  step: float = PLANT_STEP, ideal_sensor: bool = False) -> simulation.CascadeResponse:
+    """The firmware's loop in Python (:func:`mbotlib.simulation.simulate_cascade`): its
     coefficients, filter, anti-windup, 5 V supply, 14-bit sensor and delay, the drive model
     with friction, on the reference its segments produce; floating point throughout.
     ``ideal_sensor``: the exact angle and speed instead of the 14-bit angle and the §5.4
@@ -264,13 +264,12 @@ def firmware_loop(drive: Drive, reference: StreamReference, theta0: float,
         omega = np.concatenate([reference.omega, np.zeros(extra)])
     else:
         theta, omega = reference.theta, reference.omega
-    return control.simulate_cascade(
-        drive, firmware_cascade(), t, theta, omega, feedforward=True,
-        voltage_limit=SUPPLY_VOLTAGE, friction=True,
-        angle_resolution=None if ideal_sensor else sensor_resolution(),
-        velocity_from_angle=not ideal_sensor,
-        velocity_filter=None if ideal_sensor else firmware_velocity_filter(), anti_windup=True,
-        compute_delay=compute_delay, theta0=theta0, step=step)
+    sensor = (simulation.Sensor() if ideal_sensor else
+              simulation.Sensor(sensor_resolution(), firmware_velocity_filter()))
+    actuator = simulation.Actuator(SUPPLY_VOLTAGE, anti_windup=True, delay=compute_delay)
+    return simulation.simulate_cascade(drive, firmware_cascade(), t, theta, omega,
+                                       feedforward=True, sensor=sensor, actuator=actuator,
+                                       friction=True, theta0=theta0, step=step)
 
 
 # --- the two halves, each against its model --------------------------------------------
