@@ -30,17 +30,17 @@ launch_buttons:
   thebe: false
 
 sphinx:
-  local_extensions: {thesis_bibliography: book/_ext}
+  local_extensions: {thesis_bibliography: book/_ext, meshcat_viewer: book/_ext}
   config:
     # The complete extension list: jupyter-book's defaults without sphinx_thebe (no live code:
     # it injects a script pointing at a CDN, twice, on every page), plus the book's own.
     # thesis_bibliography numbers the references as the thesis does.
     # sphinx-mathjax-offline serves MathJax 3.2.2 from _static/mathjax (mathjax_path below).
-    # mbotlib.presentation.viz serves the meshcat viewer script at _static/meshcat/ so that the 3-D scenes
+    # meshcat_viewer serves the meshcat viewer script at _static/meshcat/ so that the 3-D scenes
     # of viz.show_in_book() render offline and reference it instead of inlining 0.8 MB each.
     extensions: [sphinx_togglebutton, sphinx_copybutton, myst_nb, jupyter_book, sphinx_comments,
                  sphinx_external_toc, sphinx.ext.intersphinx, sphinx_design, sphinx_book_theme,
-                 sphinxcontrib.bibtex, thesis_bibliography, sphinx-mathjax-offline, mbotlib.presentation.viz]
+                 sphinxcontrib.bibtex, thesis_bibliography, sphinx-mathjax-offline, meshcat_viewer]
     mathjax_path: mathjax/tex-mml-chtml.js
     # pydata-sphinx-theme reads the colour mode from here; empty, a fresh browser logs
     # "Got invalid theme mode".  Light: the figures have white backgrounds.

@@ -5,6 +5,7 @@ import dataclasses
 import io
 import os
 import re
+from pathlib import Path
 
 import meshcat
 import numpy as np
@@ -12,7 +13,9 @@ import pytest
 import umsgpack
 
 from mbotlib import kinematics
-from mbotlib.presentation import viz
+from mbotlib.presentation import static_scene, viz
+
+BOOK_EXT = Path(__file__).resolve().parent.parent / "book" / "_ext"
 
 MODEL = kinematics.mbot()
 Q_MID = (MODEL.lower + MODEL.upper) / 2
@@ -176,10 +179,10 @@ def test_static_html_fetches_nothing_from_the_network(viewer):
     assert not any(re.search(r"https?:|//", src) for src in _script_sources(page))
     assert not re.search(r"unpkg|jsdelivr|cdnjs|googleapis", page)
     if viewer == "inline":
-        assert viz.VIEWER_JS.read_text(encoding="utf-8") in page
+        assert static_scene.VIEWER_JS.read_text(encoding="utf-8") in page
     else:
         assert _script_sources(page) == [
-            f"(root === undefined ? '' : root) + '{viz.BOOK_VIEWER_JS}'"]
+            f"(root === undefined ? '' : root) + '{static_scene.BOOK_VIEWER_JS}'"]
         assert "data-content_root" not in page and "dataset.content_root" in page
 
 
@@ -195,9 +198,9 @@ def test_static_html_is_small_and_deterministic():
 
 
 def test_show_in_book_references_the_served_viewer_only_in_a_book_build(monkeypatch):
-    monkeypatch.delenv(viz.BOOK_ENV, raising=False)
+    monkeypatch.delenv(static_scene.BOOK_ENV, raising=False)
     live = viz.show_in_book(Q_MID).data
-    monkeypatch.setenv(viz.BOOK_ENV, viz.BOOK_VIEWER_JS)
+    monkeypatch.setenv(static_scene.BOOK_ENV, static_scene.BOOK_VIEWER_JS)
     book = viz.show_in_book(Q_MID).data
     assert len(live) > 800_000 > 30_000 > len(book)
     for output in (live, book):
@@ -210,17 +213,18 @@ def test_show_in_book_references_the_served_viewer_only_in_a_book_build(monkeypa
 def test_sphinx_extension_serves_the_viewer(tmp_path, monkeypatch):
     from sphinx.application import Sphinx
 
-    monkeypatch.delenv(viz.BOOK_ENV, raising=False)
+    monkeypatch.delenv(static_scene.BOOK_ENV, raising=False)
     src = tmp_path / "src"
     src.mkdir()
-    (src / "conf.py").write_text("extensions = ['mbotlib.presentation.viz']\n")
+    (src / "conf.py").write_text(f"import sys\nsys.path.insert(0, {str(BOOK_EXT)!r})\n"
+                                 "extensions = ['meshcat_viewer']\n")
     (src / "index.rst").write_text("Test\n====\n")
     app = Sphinx(str(src), str(src), str(tmp_path / "html"), str(tmp_path / "doctrees"), "html",
                  status=None, warning=io.StringIO(), freshenv=True)
     app.build()
-    assert os.environ[viz.BOOK_ENV] == viz.BOOK_VIEWER_JS
-    served = tmp_path / "html" / viz.BOOK_VIEWER_JS
-    assert served.read_bytes() == viz.VIEWER_JS.read_bytes()
+    assert os.environ[static_scene.BOOK_ENV] == static_scene.BOOK_VIEWER_JS
+    served = tmp_path / "html" / static_scene.BOOK_VIEWER_JS
+    assert served.read_bytes() == static_scene.VIEWER_JS.read_bytes()
     assert served.with_name("main.min.js.LICENSE.txt").is_file()
 
 

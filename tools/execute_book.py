@@ -68,12 +68,12 @@ def main() -> int:
     cache_dir.parent.mkdir(parents=True, exist_ok=True)
     stamp.write_text(current + "\n")
 
-    # The environment of the book build's kernels: mbotlib.presentation.viz, a Sphinx extension of the
-    # book, sets its variable in the Sphinx process (see its setup()).
-    from mbotlib.presentation import viz
+    # The environment of the book build's kernels: the book's Sphinx extension
+    # (book/_ext/meshcat_viewer.py) sets the same variable in the Sphinx process.
+    from mbotlib.presentation import static_scene
 
     os.environ.update(KERNEL_ENV)
-    os.environ[viz.BOOK_ENV] = viz.BOOK_VIEWER_JS
+    os.environ[static_scene.BOOK_ENV] = static_scene.BOOK_VIEWER_JS
 
     cache = get_cache(cache_dir)
     notebooks = [str(p) for p in toc_notebooks()]

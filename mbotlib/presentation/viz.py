@@ -15,50 +15,34 @@ The arm hangs from the microscope boom and works along +z_B, "inverted +z" (§2.
 Scene paths: ``/mbot`` carries the mount (world←{B}); ``/mbot/link<i>`` carries {B}←{i}
 (``i = 0..6``, {W} = {6}); ``/mbot/link6/tool`` carries {6}←{T}; each solid is a child of its
 frame.  The same functions drive a live :class:`meshcat.Visualizer` or a :class:`StaticScene`,
-which records the commands and writes them as static HTML that needs no server or network.
-
-In the book the viewer's JavaScript (``main.min.js`` of the ``meshcat`` package) is served
-from ``_static``: listing this module as a Sphinx extension (``_config.yml``:
-``sphinx: extra_extensions: [mbotlib.presentation.viz]``) copies it there and tells the notebook kernels
-to reference it instead of inlining its 0.8 MB into every scene.
+which records the commands and writes them as static HTML that needs no server or network
+(:mod:`mbotlib.presentation.static_scene`).
 """
 
 from __future__ import annotations
 
-import base64
 import math
 import os
-import shutil
 import uuid
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any, Literal
 
 import matplotlib.pyplot as plt
-import meshcat
 import meshcat.geometry as g
 import numpy as np
-import umsgpack
 from IPython.display import HTML
 from meshcat.animation import Animation, AnimationClip, AnimationTrack
-from meshcat.commands import SetAnimation, SetObject, SetProperty, SetTransform
-from meshcat.path import Path as ScenePath
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 from numpy.typing import ArrayLike, NDArray
 from scipy.spatial.transform import Rotation
 
 from ..kinematics import N_JOINTS, MDHModel, fkine, link_frames, mbot
-from .plotting import thesis_title
 from ..transforms import is_rigid_transform, rot_x, rot_z, rp_to_trans
+from .plotting import thesis_title
+from .static_scene import BOOK_ENV, StaticScene
 
 Array = NDArray[np.float64]
 Viewer = Any  # a meshcat.Visualizer or a StaticScene: the subset both implement
-
-#: The viewer bundled with the meshcat package, and where the book serves a copy of it.
-VIEWER_JS = Path(meshcat.__file__).parent / "viewer" / "dist" / "main.min.js"
-BOOK_VIEWER_JS = "_static/meshcat/main.min.js"
-#: Set by :func:`setup` in the Sphinx process; notebook kernels started by the build inherit it.
-BOOK_ENV = "MBOT_BOOK_VIEWER_JS"
 
 ROOT = "mbot"
 TOOL = 7  # index of {T} after the link frames {0}..{6}
@@ -285,103 +269,6 @@ def draw_path(vis: Viewer, points: ArrayLike, color: int = 0xd62728) -> None:
     vis[ROOT][FRAME_NAMES[0]]["path"].set_object(line)
 
 
-class StaticScene:
-    """A stand-in for :class:`meshcat.Visualizer` that records the scene instead of sending it
-    to a server, and writes it as one static HTML page (see :meth:`html`).
-
-    Like the meshcat server's scene tree, a later command replaces an earlier one of the same
-    kind on the same path.  Numbers are packed as float32 to keep the pages small.
-    """
-
-    __slots__ = ("path", "_commands")
-
-    def __init__(self, path: ScenePath | None = None,
-                 commands: dict[tuple[str, ...], bytes] | None = None) -> None:
-        self.path = path or ScenePath(("meshcat",))
-        self._commands = {} if commands is None else commands
-
-    def __getitem__(self, path: str) -> StaticScene:
-        return StaticScene(self.path.append(path), self._commands)
-
-    def _record(self, key: tuple[str, ...], command: Any) -> None:
-        self._commands[key] = umsgpack.packb(command.lower(), force_float_precision="single")
-
-    def set_object(self, geometry: Any, material: Any = None) -> None:
-        self._record(("set_object", self.path.lower()), SetObject(geometry, material, self.path))
-
-    def set_transform(self, matrix: ArrayLike) -> None:
-        command = SetTransform(np.asarray(matrix, dtype=float), self.path)
-        self._record(("set_transform", self.path.lower()), command)
-
-    def set_property(self, key: str, value: Any) -> None:
-        self._record(("set_property", self.path.lower(), key), SetProperty(key, value, self.path))
-
-    def set_animation(self, animation: Animation, play: bool = True,
-                      repetitions: float = 1) -> None:
-        self._record(("set_animation",), SetAnimation(animation, play, repetitions))
-
-    @property
-    def commands(self) -> list[bytes]:
-        """The recorded meshcat commands (msgpack), in the order they are replayed."""
-        return list(self._commands.values())
-
-    def html(self, viewer: Literal["inline", "book"] = "inline") -> str:
-        """The scene as a static HTML page, with no network access.
-
-        ``"inline"`` embeds the viewer script (about 0.8 MB): a self-contained file that also
-        renders in a live notebook.  ``"book"`` loads the book's copy at
-        ``BOOK_VIEWER_JS`` relative to the root of the page that embeds this one as an
-        ``<iframe srcdoc>`` (Sphinx's ``data-content_root``): a few kB per scene.
-        """
-        data = ",".join(base64.b64encode(c).decode("ascii") for c in self.commands)
-        start = (f"window.viewer = new MeshCat.Viewer(document.getElementById('meshcat-pane'));"
-                 f"'{data}'.split(',').forEach(function (c) {{"
-                 f"window.viewer.handle_command_bytearray(Uint8Array.from(atob(c), "
-                 f"function (ch) {{ return ch.charCodeAt(0); }})); }});")
-        if viewer == "inline":
-            script = (f"<script>{VIEWER_JS.read_text(encoding='utf-8')}</script>\n"
-                      f"<script>{start}</script>")
-        elif viewer == "book":
-            script = _BOOK_LOADER.replace("@SRC@", BOOK_VIEWER_JS).replace("@START@", start)
-        else:
-            raise ValueError(f"viewer must be 'inline' or 'book', got {viewer!r}")
-        return _PAGE.replace("@SCRIPT@", script)
-
-    def iframe(self, height: int = 420, viewer: Literal["inline", "book"] = "inline") -> HTML:
-        """The page of :meth:`html` in an ``<iframe srcdoc>`` for a notebook output."""
-        srcdoc = self.html(viewer).replace("&", "&amp;").replace('"', "&quot;")
-        return HTML(f'<div class="mbot-meshcat-scene"><iframe class="mbot-meshcat" '
-                    f'title="3-D model of the manipulator (meshcat)" srcdoc="{srcdoc}" '
-                    f'style="width: 100%; height: {int(height)}px; border: none"></iframe></div>')
-
-
-_PAGE = """<!DOCTYPE html>
-<html>
-<head><meta charset="utf-8"><title>mbot: 3-D model of the manipulator</title>
-<style>body { margin: 0; } #meshcat-pane { width: 100vw; height: 100vh; overflow: hidden; }
-</style></head>
-<body><div id="meshcat-pane"></div>
-@SCRIPT@
-</body>
-</html>
-"""
-
-# Runs inside the srcdoc frame, whose relative URLs resolve against the embedding page.
-_BOOK_LOADER = """<script>
-(function () {
-  var root = window.parent.document.documentElement.dataset.content_root;
-  var script = document.createElement('script');
-  script.src = (root === undefined ? '' : root) + '@SRC@';
-  script.onload = function () { @START@ };
-  script.onerror = function () {
-    document.body.textContent = 'The meshcat viewer script was not found at ' + script.src;
-    console.error('mbotlib.presentation.viz: meshcat viewer script not found at ' + script.src);
-  };
-  document.head.appendChild(script);
-})();
-</script>"""
-
-
 def arm_scene(q: ArrayLike, t: ArrayLike | None = None, model: MDHModel | None = None, *,
               mount: ArrayLike | None = None, fps: float = 30.0, loop: bool = True,
               tool_path: bool = True) -> StaticScene:
@@ -402,8 +289,8 @@ def show_in_book(q: ArrayLike, t: ArrayLike | None = None, model: MDHModel | Non
     """The interactive 3-D model as a notebook output that renders live and in the built book,
     offline: one pose ``q`` ``(6,)`` or the trajectory ``(t, q)``, ``q`` ``(N, 6)``.
 
-    In a book build (this module loaded as a Sphinx extension) the scene references the
-    viewer script the book serves (about 23 kB for a pose, plus 12 kB per second of
+    In a book build (``book/_ext/meshcat_viewer.py`` sets :data:`static_scene.BOOK_ENV`) the
+    scene references the viewer script the book serves (about 23 kB for a pose, plus 12 kB per second of
     animation at 30 fps); elsewhere it inlines the script (about 0.85 MB more).
     """
     viewer: Literal["inline", "book"] = "book" if os.environ.get(BOOK_ENV) else "inline"
@@ -470,31 +357,3 @@ def plot_arm(q: ArrayLike, model: MDHModel | None = None, *, ax: Any = None,
     ax.view_init(elev=20, azim=-50)
     ax.set_title(title or thesis_title("Figure 5.2", "Manipulator model (simplified geometry)"))
     return ax
-
-
-# --------------------------------------------------------------------------- Sphinx
-
-def setup(app: Any) -> dict[str, Any]:
-    """Sphinx extension: serve the meshcat viewer with the book, at ``BOOK_VIEWER_JS``.
-
-    Sets ``BOOK_ENV`` before the notebooks execute, so :func:`show_in_book` references the
-    served copy, and copies the script (and its licence notice) into the HTML output.
-    """
-    os.environ[BOOK_ENV] = BOOK_VIEWER_JS
-    app.connect("build-finished", _copy_viewer_js)
-    return {"parallel_read_safe": True, "parallel_write_safe": True}
-
-
-def _copy_viewer_js(app: Any, exception: Exception | None) -> None:
-    if exception is None and app.builder.format == "html":
-        copy_viewer_js(Path(app.outdir))
-
-
-def copy_viewer_js(outdir: Path) -> Path:
-    """Copy the meshcat viewer script and its licence notice to ``outdir/BOOK_VIEWER_JS``."""
-    target = Path(outdir) / BOOK_VIEWER_JS
-    target.parent.mkdir(parents=True, exist_ok=True)
-    shutil.copyfile(VIEWER_JS, target)
-    licence = VIEWER_JS.with_name(VIEWER_JS.name + ".LICENSE.txt")
-    shutil.copyfile(licence, target.with_name(licence.name))
-    return target
