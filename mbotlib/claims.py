@@ -46,9 +46,8 @@ from typing import Any
 import numpy as np
 import yaml
 
-from .data import DATA_DIR, DataError
+from .data import DataError, data_dir
 
-CLAIMS_DIR = DATA_DIR / "claims"
 STATUSES = ("reproduced", "deviates", "not-reproducible")
 #: How a status is shown: in ``Claim.summary()`` under each check, and in the tables.
 MARKS = {"reproduced": "✓", "deviates": "≠", "not-reproducible": "∅"}
@@ -223,6 +222,11 @@ def read_ledger_file(path: Path) -> tuple[dict[str, Any], list[Claim]]:
     return header, claims
 
 
+
+def claims_dir() -> Path:
+    """The ledger's directory, ``claims/`` of :func:`mbotlib.data.data_dir`."""
+    return data_dir() / "claims"
+
 @cache
 def _ledger_cached() -> dict[str, Claim]:
     return load_ledger()
@@ -231,7 +235,7 @@ def _ledger_cached() -> dict[str, Claim]:
 def load_ledger(directory: Path | None = None) -> dict[str, Claim]:
     """Every claim of every ledger file, by id (ids are unique across files)."""
     out: dict[str, Claim] = {}
-    for path in sorted(Path(directory or CLAIMS_DIR).glob("*.yaml")):
+    for path in sorted(Path(directory or claims_dir()).glob("*.yaml")):
         for claim in read_ledger_file(path)[1]:
             if claim.id in out:
                 raise DataError(f"{path}: claim id {claim.id!r} is also in {out[claim.id].file}")
@@ -245,7 +249,7 @@ def get(claim_id: str) -> Claim:
     try:
         return ledger[claim_id]
     except KeyError:
-        raise KeyError(f"no claim {claim_id!r} in {CLAIMS_DIR}") from None
+        raise KeyError(f"no claim {claim_id!r} in {claims_dir()}") from None
 
 
 def check(claim_id: str, value: Any) -> Claim:

@@ -28,7 +28,9 @@ from numpy.typing import NDArray
 
 from .units import SI_FACTOR, si_factor
 
-DATA_DIR = Path(__file__).resolve().parent.parent / "data"
+_PACKAGE = Path(__file__).resolve().parent
+#: Where a wheel installs ``data/`` (package data), and where a clone keeps it.
+_DATA_CANDIDATES = (_PACKAGE / "_data", _PACKAGE.parent / "data")
 
 _UNIT_IN_HEADER = re.compile(r"^(?P<name>[^\[\]]+?)\s*\[(?P<unit>[^\[\]]+)\]$")
 _PI_MULTIPLE = re.compile(r"^(?P<sign>[+-]?)(?:(?P<k>\d+(?:\.\d*)?)\*?)?pi(?:/(?P<n>\d+))?$")
@@ -36,6 +38,18 @@ _PI_MULTIPLE = re.compile(r"^(?P<sign>[+-]?)(?:(?P<k>\d+(?:\.\d*)?)\*?)?pi(?:/(?
 
 class DataError(ValueError):
     """A data file is missing, malformed or inconsistent with its specification."""
+
+
+@cache
+def data_dir() -> Path:
+    """The directory of the thesis's data (``tables/``, the scalar files, ``claims/``): the copy
+    installed with the package (``mbotlib/_data``), else the ``data/`` of the clone the package
+    is imported from (a source checkout or an editable install)."""
+    for candidate in _DATA_CANDIDATES:
+        if (candidate / "tables").is_dir() and (candidate / EQUATIONS_FILE).is_file():
+            return candidate
+    raise DataError("the thesis data is not installed: looked for "
+                    + " and ".join(str(c) for c in _DATA_CANDIDATES))
 
 
 @dataclass(frozen=True)
@@ -164,6 +178,37 @@ def parse_number(text: str) -> float:
     return value
 
 
+def _header_units(path: Path, line: int, header: list[str], spec: TableSpec) -> dict[str, str]:
+    """The unit of each column (``""`` for none), the header checked against ``spec``."""
+    if tuple(header) != spec.columns:
+        raise DataError(f"{path}, line {line}: header {header} does not match the "
+                        f"expected columns {list(spec.columns)}")
+    units = {}
+    for column in header:
+        match = _UNIT_IN_HEADER.match(column)
+        units[column] = match["unit"] if match else ""
+        if units[column] and units[column] not in SI_FACTOR:
+            raise DataError(f"{path}, line {line}, column {column!r}: "
+                            f"unknown unit {units[column]!r}")
+    return units
+
+
+def _parse_cell(cell: str, column: str, spec: TableSpec, where: str) -> Any:
+    """One stripped cell: text, a number, or NaN for an allowed empty cell."""
+    if column in spec.text_columns:
+        if not cell and column not in spec.optional_columns:
+            raise DataError(f"{where}: empty cell")
+        return cell
+    if not cell:
+        if column not in spec.optional_columns:
+            raise DataError(f"{where}: empty cell where a number is required")
+        return math.nan
+    try:
+        return parse_number(cell)
+    except ValueError:
+        raise DataError(f"{where}: {cell!r} is not a finite number") from None
+
+
 def read_table(path: Path, spec: TableSpec, name: str | None = None) -> Table:
     """Read and validate one table file against ``spec``."""
     path = Path(path)
@@ -184,16 +229,7 @@ def read_table(path: Path, spec: TableSpec, name: str | None = None) -> Table:
         raise DataError(f"{path}: no header line")
     header_line, header_text = body[0]
     header = next(csv.reader([header_text]))
-    if tuple(header) != spec.columns:
-        raise DataError(f"{path}, line {header_line}: header {header} does not match the "
-                        f"expected columns {list(spec.columns)}")
-    units = {}
-    for column in header:
-        match = _UNIT_IN_HEADER.match(column)
-        units[column] = match["unit"] if match else ""
-        if units[column] and units[column] not in SI_FACTOR:
-            raise DataError(f"{path}, line {header_line}, column {column!r}: "
-                            f"unknown unit {units[column]!r}")
+    units = _header_units(path, header_line, header, spec)
     rows = body[1:]
     if len(rows) != spec.rows:
         raise DataError(f"{path}: expected {spec.rows} data rows, found {len(rows)}")
@@ -204,22 +240,8 @@ def read_table(path: Path, spec: TableSpec, name: str | None = None) -> Table:
             raise DataError(f"{path}, line {line_number}: expected {len(header)} cells, "
                             f"found {len(cells)}")
         for column, cell in zip(header, cells, strict=True):
-            cell = cell.strip()
-            if column in spec.text_columns:
-                if not cell and column not in spec.optional_columns:
-                    raise DataError(f"{path}, line {line_number}, column {column!r}: empty cell")
-                values[column].append(cell)
-            elif not cell:
-                if column not in spec.optional_columns:
-                    raise DataError(f"{path}, line {line_number}, column {column!r}: "
-                                    "empty cell where a number is required")
-                values[column].append(math.nan)
-            else:
-                try:
-                    values[column].append(parse_number(cell))
-                except ValueError:
-                    raise DataError(f"{path}, line {line_number}, column {column!r}: "
-                                    f"{cell!r} is not a finite number") from None
+            where = f"{path}, line {line_number}, column {column!r}"
+            values[column].append(_parse_cell(cell.strip(), column, spec, where))
     arrays = {
         column: np.array(cells, dtype=object if column in spec.text_columns else float)
         for column, cells in values.items()
@@ -242,7 +264,7 @@ def load_table(name: str) -> Table:
         spec = TABLES[name]
     except KeyError:
         raise KeyError(f"no table {name!r}; tables: {sorted(TABLES)}") from None
-    return read_table(DATA_DIR / "tables" / spec.file, spec, name)
+    return read_table(data_dir() / "tables" / spec.file, spec, name)
 
 
 @dataclass(frozen=True)
@@ -311,9 +333,9 @@ def load_scalars() -> dict[str, Scalar]:
     """All scalars of ``design.yaml``, ``measurements.yaml`` and ``reconstructed.yaml``."""
     out: dict[str, Scalar] = {}
     for file in SCALAR_FILES:
-        for name, scalar in read_scalars(DATA_DIR / file).items():
+        for name, scalar in read_scalars(data_dir() / file).items():
             if name in out:
-                raise DataError(f"{DATA_DIR / file}: entry {name!r} is also defined in "
+                raise DataError(f"{data_dir() / file}: entry {name!r} is also defined in "
                                 f"another scalar file")
             out[name] = scalar
     return out
@@ -341,7 +363,7 @@ class Equation:
 @cache
 def load_equations() -> dict[int, Equation]:
     """The thesis's numbered equations (1)–(102) from ``data/equations.yaml``, validated."""
-    path = DATA_DIR / EQUATIONS_FILE
+    path = data_dir() / EQUATIONS_FILE
     try:
         raw = yaml.safe_load(path.read_text(encoding="utf-8"))
     except (OSError, yaml.YAMLError) as error:

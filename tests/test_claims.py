@@ -107,7 +107,7 @@ claims:
 @pytest.fixture
 def ledger_dir(tmp_path, monkeypatch):
     (tmp_path / "test.yaml").write_text(LEDGER)
-    monkeypatch.setattr(claims, "CLAIMS_DIR", tmp_path)
+    monkeypatch.setattr(claims, "claims_dir", lambda: tmp_path)
     monkeypatch.delenv(claims.RECORD_ENV, raising=False)
     claims._ledger_cached.cache_clear()
     yield tmp_path

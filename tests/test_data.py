@@ -51,7 +51,7 @@ def test_scalars_load_in_si():
 def _copy(tmp_path, name):
     spec = data.TABLES[name]
     target = tmp_path / spec.file
-    shutil.copy(data.DATA_DIR / "tables" / spec.file, target)
+    shutil.copy(data.data_dir() / "tables" / spec.file, target)
     return target, spec
 
 
@@ -85,7 +85,7 @@ def test_unknown_unit_in_header(tmp_path):
 
 def test_missing_file():
     with pytest.raises(DataError, match="file not found"):
-        read_table(data.DATA_DIR / "nope.csv", data.TABLES["table_2_2"])
+        read_table(data.data_dir() / "nope.csv", data.TABLES["table_2_2"])
 
 
 @pytest.mark.parametrize("text,message", [
@@ -109,3 +109,19 @@ def test_equations_as_printed():
     assert sorted(equations) == list(range(1, 103))
     assert "9.204" in equations[87].latex and equations[87].section.startswith("4.1.3")
     assert all(e.latex.strip() for e in equations.values())
+
+
+def test_data_dir_prefers_the_installed_copy_and_names_what_is_missing(tmp_path, monkeypatch):
+    installed = tmp_path / "mbotlib" / "_data"
+    shutil.copytree(data.data_dir(), installed)
+    clone = tmp_path / "clone" / "data"
+    monkeypatch.setattr(data, "_DATA_CANDIDATES", (installed, clone))
+    data.data_dir.cache_clear()
+    try:
+        assert data.data_dir() == installed
+        shutil.rmtree(installed)
+        data.data_dir.cache_clear()
+        with pytest.raises(DataError, match="not installed.*_data.*clone"):
+            data.data_dir()
+    finally:
+        data.data_dir.cache_clear()
