@@ -13,7 +13,7 @@ DEBIAN_PACKAGES := gcc-avr avr-libc arduino-core-avr simavr libsimavr-dev \
                    g++ make clang libclang-rt-14-dev python3-venv \
                    chromium fonts-noto-color-emoji
 
-.PHONY: book test debs venv clean ledger notebooks bench firmware
+.PHONY: book test lint debs venv clean ledger notebooks bench firmware
 
 # The notebooks run in parallel into the execution cache (cleared when mbotlib/, data/ or the
 # environment change), then the build reads it; its kernels draw figures inline, not Agg.
@@ -22,13 +22,19 @@ book: venv
 	MPLBACKEND=module://matplotlib_inline.backend_inline $(VENV)/bin/jupyter-book build . -W --keep-going
 	@echo "HTML written to _build/html/index.html"
 
-# Unit tests, every notebook under nbval, then the built book in headless Chromium.
+# Lint, unit tests, every notebook under nbval, then the built book in headless Chromium.
 test: venv
+	$(MAKE) --no-print-directory lint
 	$(MAKE) -C firmware test
 	$(PY) -m pytest -n 2 tests
 	$(PY) -m pytest -n 2 --dist loadfile --nbval-lax --nbval-current-env -p no:randomly notebooks
 	$(MAKE) --no-print-directory book
 	$(PY) -m pytest tests/browser
+
+# ruff on the code and the notebooks, mypy on the package, tools and tests (pyproject.toml).
+lint: venv
+	$(VENV)/bin/ruff check .
+	$(VENV)/bin/mypy
 
 venv: debs $(STAMP)
 

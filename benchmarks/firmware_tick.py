@@ -6,8 +6,8 @@
 
 Three runs of the real ELF on the simulated ATmega328P at 16 MHz, with the drive plant:
   idle        the joints holding (after a move), no traffic;
-  scripted    the deterministic serial load of mbotlib.controller.sim.serial_load_script: G3 moves of all
-              six joints, streamed segments and status queries back to back;
+  scripted    the deterministic serial load of mbotlib.controller.sim.serial_load_script: G3
+              moves of all six joints, streamed segments and status queries back to back;
   host        the same kind of traffic from a host through MBot on the pty, as fast as pyserial
               sends it, for a few seconds of wall time.
 Per run: the tick's duration (six joints; PB0 high) mean and worst, in cycles and µs, the worst

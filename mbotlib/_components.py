@@ -82,7 +82,7 @@ def cross(a: Vec, b: Vec) -> Vec:
             sub(mul(a[0], b[1]), mul(a[1], b[0])))
 
 
-def matvec(rows: tuple[tuple[float, float, float], ...], v: Vec) -> Vec:
+def matvec(rows: tuple[tuple[float, ...], ...], v: Vec) -> Vec:
     """A constant 3×3 matrix (rows of floats) times ``v``."""
     return tuple(add(*(mul(row[j], v[j]) for j in range(3))) for row in rows)  # type: ignore[return-value]
 

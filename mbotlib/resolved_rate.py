@@ -66,7 +66,7 @@ def damped_inverse(j: Array, manipulability: float, threshold: float, max_dampin
     """``J⁻¹`` away from singularities, ``Jᵀ (J Jᵀ + λ² I)⁻¹`` near them, with
     ``λ² = λ²_max (1 − (w/w_0)²)`` for ``w < w_0``."""
     if manipulability >= threshold or max_damping == 0.0:
-        return np.linalg.inv(j), 0.0
+        return np.asarray(np.linalg.inv(j), dtype=np.float64), 0.0
     damping = max_damping * (1.0 - (manipulability / threshold) ** 2)
     return j.T @ np.linalg.inv(j @ j.T + damping * np.eye(6)), damping
 

@@ -6,8 +6,8 @@ operating system as soon as more than 128 kB is free at the top of the heap, so 
 temporary page-faults fresh memory; that roughly doubles the time of a 10,000-pose call.
 :func:`tune_allocator` raises glibc's trim and mmap thresholds so that freed memory is kept
 for reuse.  It changes only how much freed memory the process holds on to (at most the
-thresholds set), not any result; :func:`mbotlib.presentation.plotting.setup_notebook` and the benchmarks
-call it, and scripts may.
+thresholds set), not any result; :func:`mbotlib.presentation.plotting.setup_notebook` and the
+benchmarks call it, and scripts may.
 """
 
 from __future__ import annotations

@@ -185,20 +185,17 @@ class _VelocityEstimate:
         return sum(self.window) / len(self.window)
 
 
-def _sampled_signals(t: ArrayLike, theta_ref: ArrayLike, omega_ref: ArrayLike | None,
-                     load_torque: ArrayLike | None) -> tuple[Array, dict[str, Array | None]]:
-    """``t`` and the reference/load samples, validated."""
-    t = np.asarray(t, dtype=float)
-    if t.ndim != 1 or t.size < 2 or np.any(np.diff(t) <= 0):
-        raise ValueError("t must be a strictly increasing 1-D array of at least 2 samples")
-    signals: dict[str, Array | None] = {}
-    for name, values in (("theta_ref", theta_ref), ("omega_ref", omega_ref),
-                         ("load_torque", load_torque)):
-        signals[name] = None if values is None else np.asarray(values, dtype=float)
-        if values is not None and (signals[name].shape != t.shape
-                                   or not np.all(np.isfinite(signals[name]))):
-            raise ValueError(f"{name} must be finite and match t's shape {t.shape}")
-    return t, signals
+def _samples(t: Array, values: ArrayLike, name: str) -> Array:
+    """``values`` sampled at ``t``, checked: finite and of ``t``'s shape."""
+    out = np.asarray(values, dtype=float)
+    if out.shape != t.shape or not np.all(np.isfinite(out)):
+        raise ValueError(f"{name} must be finite and match t's shape {t.shape}")
+    return out
+
+
+def _on_grid(grid: Array, t: Array, samples: Array | None) -> Array:
+    """Samples linearly interpolated onto the integration grid (zero when not given)."""
+    return np.zeros(grid.size) if samples is None else np.interp(grid, t, samples)
 
 
 def simulate_cascade(drive: Drive, cascade: Cascade, t: ArrayLike, theta_ref: ArrayLike,
@@ -222,7 +219,12 @@ def simulate_cascade(drive: Drive, cascade: Cascade, t: ArrayLike, theta_ref: Ar
     unit step); ``friction`` adds Coulomb friction and stiction
     (:class:`mbotlib.drive.DriveStepper`).
     """
-    t, signals = _sampled_signals(t, theta_ref, omega_ref, load_torque)
+    t = np.asarray(t, dtype=float)
+    if t.ndim != 1 or t.size < 2 or np.any(np.diff(t) <= 0):
+        raise ValueError("t must be a strictly increasing 1-D array of at least 2 samples")
+    theta_samples = _samples(t, theta_ref, "theta_ref")
+    omega_samples = None if omega_ref is None else _samples(t, omega_ref, "omega_ref")
+    load_samples = None if load_torque is None else _samples(t, load_torque, "load_torque")
     h = integration_step(cascade, step)
     position = _SampledController.build(cascade.position, h, "position")
     velocity = _SampledController.build(cascade.velocity, h, "velocity")
@@ -236,9 +238,9 @@ def simulate_cascade(drive: Drive, cascade: Cascade, t: ArrayLike, theta_ref: Ar
     dt = float(h)
     n = int(math.floor((t[-1] - t[0]) / dt + 1e-9)) + 1
     grid = t[0] + dt * np.arange(n)
-    ref = np.interp(grid, t, signals["theta_ref"])
-    speed_ref = np.zeros(n) if omega_ref is None else np.interp(grid, t, signals["omega_ref"])
-    load = np.zeros(n) if load_torque is None else np.interp(grid, t, signals["load_torque"])
+    ref = _on_grid(grid, t, theta_samples)
+    speed_ref = _on_grid(grid, t, omega_samples)
+    load = _on_grid(grid, t, load_samples)
     stepper = DriveStepper(drive, dt, friction=friction,
                            theta0=float(ref[0]) if theta0 is None else float(theta0))
     loop = _Loop(position, velocity, sensor, actuator, delay)

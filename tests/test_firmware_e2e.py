@@ -8,8 +8,8 @@ import pytest
 from mbotlib.controller import protocol
 from mbotlib.controller.cli import main as mbot_main
 from mbotlib.controller.client import MBot, MBotError
-from mbotlib.data import scalar
 from mbotlib.controller.sim import Simulator, run_script
+from mbotlib.data import scalar
 
 READY_POSE_IN_LIMITS = [15, 30, 0, 90, 0, 60]
 

@@ -124,7 +124,8 @@ def function_lengths(path: Path) -> list[tuple[str, int]]:
     def visit(node: ast.AST, prefix: str) -> None:
         for child in ast.iter_child_nodes(node):
             if isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef)):
-                out.append((prefix + child.name, child.end_lineno - child.lineno + 1))
+                end = child.end_lineno or child.lineno
+                out.append((prefix + child.name, end - child.lineno + 1))
                 visit(child, f"{prefix}{child.name}.")
             elif isinstance(child, ast.ClassDef):
                 visit(child, f"{prefix}{child.name}.")

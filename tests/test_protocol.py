@@ -23,7 +23,7 @@ def test_commands_follow_appendix_c_syntax():
     (lambda: protocol.all_joints_command([1, 2, 3]), "needs 6"),
     (lambda: protocol.base_joints_command(1, float("nan"), 3), "not finite"),
     (lambda: protocol.one_joint_command(7, 1), "joint must be"),
-    (lambda: protocol.one_joint_command(1.5, 1), "joint must be"),
+    (lambda: protocol.one_joint_command(1.5, 1), "joint must be"),  # type: ignore[arg-type]
     (lambda: protocol.one_joint_command(True, 1), "joint must be"),
     (lambda: protocol.write_offset_command(1, 1e7), "integer digits"),
     (lambda: protocol.encode(3, range(9)), "at most 8"),

@@ -20,12 +20,12 @@ import numpy as np
 import serial
 from numpy.typing import ArrayLike, NDArray
 
-from . import protocol
 from ..data import scalar
+from . import protocol
 from .protocol import ErrorCode, Reply, Status
 
 #: §5.5: "a serial (RS232) interface at 57600[bps]".
-BAUD_RATE = int(scalar("baud_rate").value)
+BAUD_RATE = int(scalar("baud_rate").si)
 
 
 class MBotError(RuntimeError):

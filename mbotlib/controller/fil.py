@@ -2,7 +2,8 @@
 and the same discrete cascaded loop in Python (§6.4, Fig. 6.8).
 
 The firmware (``firmware/``) runs Eq. (101)-(102) in fixed point on 14-bit sensor readings and
-writes 12-bit DAC codes; the harness steps the drives of :func:`mbotlib.controller.sim.harness_drives`.
+writes 12-bit DAC codes; the harness steps the drives of
+:func:`mbotlib.controller.sim.harness_drives`.
 :func:`firmware_loop` runs the identical loop in Python -- the same drive and friction model
 (:class:`mbotlib.drive.DriveStepper`, same step), the firmware's coefficients and velocity
 filter read from ``coefficients.h``, its anti-windup, its 14-bit quantization, its sampling-to-
@@ -28,9 +29,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .. import control, simulation
+from ..drive import Drive
 from . import protocol
 from .client import MBot
-from ..drive import Drive
 from .sim import F_CPU, FIRMWARE_DIR, PLANT_STEP, SUPPLY_VOLTAGE, Trace
 
 Array = NDArray[np.float64]
@@ -250,7 +251,8 @@ def fil_response(trace: Trace, joint: int = 1) -> FilResponse:
 
 def firmware_loop(drive: Drive, reference: StreamReference, theta0: float,
                   compute_delay: float, duration: float | None = None,
-                  step: float = PLANT_STEP, ideal_sensor: bool = False) -> simulation.CascadeResponse:
+                  step: float = PLANT_STEP, ideal_sensor: bool = False
+                  ) -> simulation.CascadeResponse:
     """The firmware's loop in Python (:func:`mbotlib.simulation.simulate_cascade`): its
     coefficients, filter, anti-windup, 5 V supply, 14-bit sensor and delay, the drive model
     with friction, on the reference its segments produce; floating point throughout.

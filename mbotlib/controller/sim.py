@@ -33,10 +33,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from . import protocol
 from ..data import scalar
 from ..drive import Drive, DriveStepper, identified_parameters
 from ..dynamics import mean_joint_inertia
+from . import protocol
 
 FIRMWARE_DIR = Path(__file__).resolve().parents[2] / "firmware"
 BUILD_DIR = FIRMWARE_DIR / "build"
@@ -107,7 +107,8 @@ def write_plant_file(path: str | os.PathLike[str], drives: Sequence[Drive] | Non
         raise ValueError(f"the harness has 6 drives, got {len(drives)}")
     if not (math.isfinite(step) and step > 0):
         raise ValueError(f"step must be a positive time, got {step!r}")
-    lines = ["# mbot_sim plant parameters, written by mbotlib.controller.sim.write_plant_file from data/",
+    lines = ["# mbot_sim plant parameters, written by mbotlib.controller.sim.write_plant_file "
+             "from data/",
              "# (mbotlib.drive: Table 5.1 identified from Appendix A, Eq. (84); do not edit)",
              f"step {step!r}", f"supply {SUPPLY_VOLTAGE!r}"]
     for j, drive in enumerate(drives, start=1):

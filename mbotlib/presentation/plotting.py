@@ -5,6 +5,7 @@ Every figure carries the thesis figure number in its title and units on every ax
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable
 
 import matplotlib as mpl
@@ -57,10 +58,10 @@ def thesis_table(name: str, *, transpose: bool = False) -> Markdown:
     number = table.source.split(",")[0]
     columns = table.columns
 
-    def cell(value: object) -> str:
+    def cell(value: str | float) -> str:
         if isinstance(value, str):
             return value
-        return "—" if np.isnan(value) else f"{value:g}"
+        return "—" if math.isnan(value) else f"{value:g}"
 
     rows = [[cell(v) for v in (table[c][i] for c in columns)] for i in range(len(table))]
     if transpose:

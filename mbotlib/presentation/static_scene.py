@@ -123,7 +123,8 @@ _BOOK_LOADER = """<script>
   script.onload = function () { @START@ };
   script.onerror = function () {
     document.body.textContent = 'The meshcat viewer script was not found at ' + script.src;
-    console.error('mbotlib.presentation.static_scene: meshcat viewer script not found at ' + script.src);
+    console.error('mbotlib.presentation.static_scene: meshcat viewer script not found at '
+                  + script.src);
   };
   document.head.appendChild(script);
 })();

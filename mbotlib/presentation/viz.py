@@ -290,8 +290,8 @@ def show_in_book(q: ArrayLike, t: ArrayLike | None = None, model: MDHModel | Non
     offline: one pose ``q`` ``(6,)`` or the trajectory ``(t, q)``, ``q`` ``(N, 6)``.
 
     In a book build (``book/_ext/meshcat_viewer.py`` sets :data:`static_scene.BOOK_ENV`) the
-    scene references the viewer script the book serves (about 23 kB for a pose, plus 12 kB per second of
-    animation at 30 fps); elsewhere it inlines the script (about 0.85 MB more).
+    scene references the viewer script the book serves (about 23 kB for a pose, plus 12 kB per
+    second of animation at 30 fps); elsewhere it inlines the script (about 0.85 MB more).
     """
     viewer: Literal["inline", "book"] = "book" if os.environ.get(BOOK_ENV) else "inline"
     scene = arm_scene(q, t, model, mount=mount, fps=fps, loop=loop, tool_path=tool_path)
