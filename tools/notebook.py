@@ -7,72 +7,55 @@
 
 The committed notebooks keep only the outputs that nbval compares (cells marked
 ``# NBVAL_CHECK_OUTPUT``); the book executes them afresh, so figures are not stored twice.
-In a percent-format script, ``# %%`` starts a code cell and ``# %% [markdown]`` a markdown
-cell whose lines are ``# ``-prefixed; either header may end with the cell's metadata as a
-JSON object, e.g. ``# %% {"mystnb": {"figure": {"caption": "Figure 2.3: ...", "name": "fig-2-3"}}}``
-(a figure caption in the book) or ``# %% {"tags": ["hide-input"]}``.
+The scripts are jupytext's percent format: ``# %%`` starts a code cell and
+``# %% [markdown]`` a markdown cell whose lines are ``# ``-prefixed; a header may carry the
+cell's metadata, e.g. ``# %% mystnb={"figure": {"caption": "Figure 2.3: ...", "name": "fig-2-3"}}``
+(a figure caption in the book) or ``# %% tags=["hide-input"]``.  ``from-script`` onto an
+existing notebook keeps the ids of the cells whose text did not change, so diffs stay small.
 """
 
 from __future__ import annotations
 
-import json
 import os
 import sys
 from pathlib import Path
 
+import jupytext
 import nbformat
 from nbclient import NotebookClient
 
 CHECK_MARK = "# NBVAL_CHECK_OUTPUT"
 KERNEL = {"name": "python3", "display_name": "Python 3", "language": "python"}
+#: The script carries the cells and their metadata (captions, tags), not the notebook's.
+SCRIPT_FORMAT = {"extension": ".py", "format_name": "percent",
+                 "notebook_metadata_filter": "-all", "cell_metadata_filter": "-execution"}
 
 
-def _header(line: str) -> tuple[str, dict]:
-    """The kind and metadata of a ``# %%`` header line."""
-    rest = line[len("# %%"):].strip()
-    kind = "code"
-    if rest.startswith("[markdown]"):
-        kind, rest = "markdown", rest[len("[markdown]"):].strip()
-    return kind, (json.loads(rest) if rest else {})
+def _set_notebook_metadata(notebook: nbformat.NotebookNode) -> None:
+    notebook.metadata = nbformat.from_dict({"kernelspec": KERNEL,
+                                            "language_info": {"name": "python"}})
 
 
 def from_script(src: Path, dest: Path) -> None:
-    cells, kind, metadata, lines = [], None, {}, []
-
-    def flush() -> None:
-        text = "\n".join(lines).strip("\n")
-        if kind == "markdown":
-            text = "\n".join(line[2:] if line.startswith("# ") else line.lstrip("#")
-                             for line in text.splitlines())
-            cells.append(nbformat.v4.new_markdown_cell(text, metadata=metadata))
-        elif kind == "code" and text:
-            cells.append(nbformat.v4.new_code_cell(text, metadata=metadata))
-
-    for line in Path(src).read_text(encoding="utf-8").splitlines():
-        if line.startswith("# %%"):
-            flush()
-            (kind, metadata), lines = _header(line), []
-        elif kind is not None:
-            lines.append(line)
-    flush()
-    notebook = nbformat.v4.new_notebook(cells=cells)
-    notebook.metadata["kernelspec"] = KERNEL
-    notebook.metadata["language_info"] = {"name": "python"}
+    notebook = jupytext.read(src, fmt="py:percent")
+    _set_notebook_metadata(notebook)
+    notebook.nbformat, notebook.nbformat_minor = 4, 5
+    previous: dict[tuple[str, str], list[str]] = {}
+    if Path(dest).is_file():
+        for cell in nbformat.read(dest, as_version=4).cells:
+            previous.setdefault((cell.cell_type, cell.source), []).append(cell.id)
+    for cell in notebook.cells:
+        ids = previous.get((cell.cell_type, cell.source))
+        if ids:
+            cell.id = ids.pop(0)
+        if cell.cell_type == "code":
+            cell.outputs, cell.execution_count = [], None
+    nbformat.validator.normalize(notebook)
     nbformat.write(notebook, dest)
 
 
 def to_script(nb: Path, dest: Path) -> None:
-    notebook = nbformat.read(nb, as_version=4)
-    parts = []
-    for cell in notebook.cells:
-        meta = {k: v for k, v in cell.metadata.items() if k != "execution"}
-        suffix = f" {json.dumps(meta, ensure_ascii=False)}" if meta else ""
-        if cell.cell_type == "markdown":
-            body = "\n".join(f"# {line}" if line else "#" for line in cell.source.splitlines())
-            parts.append(f"# %% [markdown]{suffix}\n{body}")
-        else:
-            parts.append(f"# %%{suffix}\n{cell.source}")
-    Path(dest).write_text("\n\n".join(parts) + "\n", encoding="utf-8")
+    jupytext.write(nbformat.read(nb, as_version=4), dest, fmt=SCRIPT_FORMAT)
 
 
 def execute(nb: Path) -> None:
@@ -93,8 +76,7 @@ def execute(nb: Path) -> None:
         for output in cell.outputs:
             if "execution_count" in output:
                 output["execution_count"] = count
-    notebook.metadata["kernelspec"] = KERNEL
-    notebook.metadata["language_info"] = {"name": "python"}
+    _set_notebook_metadata(notebook)
     nbformat.write(notebook, nb)
     print(f"executed {nb}")
 
