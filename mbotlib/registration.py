@@ -178,6 +178,15 @@ def tre(transform: ArrayLike, true_transform: ArrayLike, points: ArrayLike) -> A
                           - transform_points(true_transform, points), axis=-1)
 
 
+def rotation_error(rotation: ArrayLike, true_rotation: ArrayLike) -> Array | float:
+    """The angle [rad] of the rotation ``R Rₜᵀ`` between an estimated and the true rotation
+    (``(3, 3)`` or batched ``(..., 3, 3)``)."""
+    r = np.asarray(rotation, dtype=float)
+    relative = r @ np.swapaxes(np.asarray(true_rotation, dtype=float), -1, -2)
+    angle = Rotation.from_matrix(relative.reshape(-1, 3, 3)).magnitude().reshape(r.shape[:-2])
+    return float(angle) if angle.ndim == 0 else angle
+
+
 def expected_fre(fle: ArrayLike, n: int) -> Array | float:
     """The expected RMS FRE for ``n`` fiducials with RMS localisation error ``fle``:
     ``<FRE²> = (1 − 2/n) <FLE²>`` (Fitzpatrick, West & Maurer 1998)."""

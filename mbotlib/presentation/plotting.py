@@ -8,12 +8,17 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable
 
+import control as ct
 import matplotlib as mpl
+import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown
+from matplotlib.axes import Axes
 
+from ..control import LoopRequirements
 from ..data import load_equations, load_table
 from ..runtime import tune_allocator
+from .tables import markdown_table
 
 #: Colours used consistently across the book: thesis values, ours, measured, simulated.
 COLORS = {"thesis": "#1f77b4", "ours": "#d62728", "measured": "#2ca02c", "simulated": "#9467bd",
@@ -68,12 +73,10 @@ def thesis_table(name: str, *, transpose: bool = False) -> Markdown:
         body = [[c] + [row[k] for row in rows] for k, c in enumerate(columns)]
         header = ["", *[str(i + 1) for i in range(len(rows))]]
     else:
-        body, header = rows, columns
-    lines = [f"**{number}: {table.caption}**", "",
-             "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    lines += ["| " + " | ".join(r) + " |" for r in body]
-    lines += ["", f"*Source: {table.source}; file `data/tables/{table.path.name}`.*"]
-    return Markdown("\n".join(lines))
+        body, header = rows, list(columns)
+    return Markdown("\n".join([f"**{number}: {table.caption}**", "", markdown_table(header, body),
+                               "", f"*Source: {table.source}; file "
+                               f"`data/tables/{table.path.name}`.*"]))
 
 
 def thesis_title(figure: str, caption: str) -> str:
@@ -131,3 +134,22 @@ def shade_s_plane_constraints(ax, *, decay_rate: float | None = None,
     ax.plot([], [], color=COLORS["limit"], alpha=0.4, linewidth=8, label=label)
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
+
+
+def root_locus(sys: ct.TransferFunction, requirements: LoopRequirements, gain: float,
+               xlim: tuple[float, float], ylim: tuple[float, float], title: str) -> Axes:
+    """The root locus of ``sys`` under proportional feedback (Figs 4.8, 4.9, 4.13) with the
+    region that violates the §4.1 ``requirements`` shaded and the closed-loop poles at
+    ``gain`` marked; axes in 1/s."""
+    _, ax = plt.subplots()
+    ct.root_locus_plot(sys, ax=ax, xlim=xlim, ylim=ylim, label="root locus")
+    shade_s_plane_constraints(ax, decay_rate=requirements.decay_rate,
+                              damping_ratio=requirements.damping_ratio,
+                              natural_frequency=requirements.natural_frequency)
+    closed = ct.feedback(gain * sys).poles()
+    ax.plot(closed.real, closed.imag, "s", color=COLORS["ours"],
+            label=f"closed loop, K = {gain:g}")
+    ax.set(xlabel="real axis [1/s]", ylabel="imaginary axis [1/s]", title=title)
+    handles = dict(zip(*ax.get_legend_handles_labels()[::-1], strict=True))
+    ax.legend(handles.values(), handles.keys(), loc="upper left")
+    return ax
