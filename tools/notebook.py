@@ -48,6 +48,7 @@ def from_script(src: Path, dest: Path) -> None:
         ids = previous.get((cell.cell_type, cell.source))
         if ids:
             cell.id = ids.pop(0)
+        cell.metadata.pop("lines_to_next_cell", None)  # jupytext's spacing, not ours
         if cell.cell_type == "code":
             cell.outputs, cell.execution_count = [], None
     nbformat.validator.normalize(notebook)
@@ -61,7 +62,8 @@ def to_script(nb: Path, dest: Path) -> None:
 def execute(nb: Path) -> None:
     notebook = nbformat.read(nb, as_version=4)
     os.environ.setdefault("MPLBACKEND", "Agg")
-    NotebookClient(notebook, timeout=600, kernel_name="python3",
+    # Coalesced streams: how the kernel batches a cell's prints depends on the machine's load.
+    NotebookClient(notebook, timeout=600, kernel_name="python3", coalesce_streams=True,
                    resources={"metadata": {"path": str(Path(nb).parent)}}).execute()
     count = 0
     for cell in notebook.cells:
