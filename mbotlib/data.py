@@ -285,6 +285,12 @@ class Scalar:
             return np.asarray(self.value, dtype=float) * factor
         return self.value * factor
 
+    @property
+    def printed(self) -> str:
+        """The value as the thesis writes it, without the unit (``40 × 40 × 30`` for a list)."""
+        values = self.value if isinstance(self.value, tuple) else (self.value,)
+        return " × ".join(f"{v:g}" for v in values)
+
 
 def read_scalars(path: Path) -> dict[str, Scalar]:
     """Read and validate one YAML file of scalars."""

@@ -45,6 +45,12 @@ class Estimate:
         half = stats.t.ppf(0.5 + level / 2, self.dof) * self.stderr
         return self.value - half, self.value + half
 
+    def summary(self, unit: str, scale: float = 1.0, level: float = 0.95) -> str:
+        """``value ± stderr unit (95 % CI lo … hi, N dof)``, values divided by ``scale``."""
+        lo, hi = self.interval(level)
+        return (f"{self.value / scale:.5g} ± {self.stderr / scale:.2g} {unit} "
+                f"({level * 100:g} % CI {lo / scale:.4g} … {hi / scale:.4g}, {self.dof} dof)")
+
     def scaled(self, factor: float, factor_stderr: float = 0.0) -> Estimate:
         """``factor * self`` with first-order propagation of both standard errors."""
         stderr = float(np.hypot(factor * self.stderr, self.value * factor_stderr))

@@ -103,6 +103,18 @@ def _cross_covariance(model: ArrayLike, target: ArrayLike) -> tuple[Array, Array
 
 # --- known correspondences ----------------------------------------------------------------
 
+def svd_rotation(model: ArrayLike, target: ArrayLike, *, reflection_guard: bool = True) -> Array:
+    """``R = V Uᵀ`` of Eq. (45)–(47) with the reflection guard of :func:`svd_register`, or
+    without it (``reflection_guard=False``: Eq. (47) as printed, possibly a reflection)."""
+    _, _, h = _cross_covariance(model, target)
+    u, _, vt = np.linalg.svd(h)
+    v = np.swapaxes(vt, -1, -2).copy()
+    ut = np.swapaxes(u, -1, -2)
+    if reflection_guard:
+        v[..., :, 2] *= np.where(np.linalg.det(v @ ut) < 0.0, -1.0, 1.0)[..., None]
+    return v @ ut
+
+
 def svd_register(model: ArrayLike, target: ArrayLike) -> Array:
     """The least-squares rigid transform from ``model`` to ``target`` points, by SVD.
 
@@ -117,12 +129,8 @@ def svd_register(model: ArrayLike, target: ArrayLike) -> Array:
     ``model`` and ``target`` are ``(N, 3)`` (or broadcasting batches), ``N >= 3``,
     not collinear; returns ``(4, 4)`` (or ``(..., 4, 4)``).
     """
-    model_centroid, target_centroid, h = _cross_covariance(model, target)
-    u, _, vt = np.linalg.svd(h)
-    v = np.swapaxes(vt, -1, -2).copy()
-    ut = np.swapaxes(u, -1, -2)
-    v[..., :, 2] *= np.where(np.linalg.det(v @ ut) < 0.0, -1.0, 1.0)[..., None]
-    rotation = v @ ut
+    model_centroid, target_centroid, _ = _cross_covariance(model, target)
+    rotation = svd_rotation(model, target)
     position = target_centroid - np.einsum("...ij,...j->...i", rotation, model_centroid)
     return rp_to_trans(rotation, position)
 

@@ -125,3 +125,8 @@ def test_data_dir_prefers_the_installed_copy_and_names_what_is_missing(tmp_path,
             data.data_dir()
     finally:
         data.data_dir.cache_clear()
+
+
+def test_scalar_as_printed():
+    assert data.scalar("workspace_envelope").printed == "40 × 40 × 30"
+    assert data.scalar("baud_rate").printed == "57600"

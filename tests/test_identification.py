@@ -76,3 +76,10 @@ def test_table_a4_motor_column_is_the_electrical_estimate():
                                                   r.resistance_multimeter, k5)
     np.testing.assert_allclose(recomputed, a4["motor_shaft_velocity [rad/s]"], atol=0.006)
     assert 195 < r.gear_ratio.value < 201
+
+
+def test_estimate_summary_states_the_interval():
+    estimate = identification.Estimate(2.0e-6, 1.0e-7, 10)
+    lo, hi = estimate.interval()
+    assert estimate.summary("µH", 1e-6) == (f"2 ± 0.1 µH (95 % CI {lo * 1e6:.4g} … "
+                                            f"{hi * 1e6:.4g}, 10 dof)")

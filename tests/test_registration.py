@@ -322,3 +322,15 @@ def test_transform_points_shapes():
 
 def test_module_constants_are_consistent():
     assert 0 < registration.DEGENERACY_RTOL < 1e-6
+
+
+def test_svd_rotation_as_printed_may_reflect_and_the_guard_fixes_it():
+    """Points mirrored in x (not coplanar, so the SVD is unique): Eq. (47) as printed returns
+    the reflection, the guarded form the best proper rotation."""
+    from mbotlib.registration import svd_rotation
+
+    model = np.array([[0.0, 0, 0], [1, 0, 0], [0, 2, 0], [0, 0, 3]])
+    target = model * [-1.0, 1.0, 1.0]
+    printed = svd_rotation(model, target, reflection_guard=False)
+    np.testing.assert_allclose(printed, np.diag([-1.0, 1.0, 1.0]), atol=1e-12)
+    assert np.linalg.det(svd_rotation(model, target)) == pytest.approx(1.0)

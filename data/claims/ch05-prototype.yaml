@@ -44,7 +44,7 @@ claims:
   tolerance:
     rel: 0.01
   status: reproduced
-  note: The printed loop time is fixed; the tolerance is the 1 % jitter target of this work.  The timer
+  note: The printed loop time is fixed; the tolerance is the firmware's 1 % jitter budget.  The timer
     interrupt waits until 512 cycles after the compare match and aligns to the cycle before it samples,
     so the period is exactly 12,800 cycles whatever the main loop was doing (its longest critical section
     is 363 cycles).
@@ -70,7 +70,7 @@ claims:
   ours: 195.312
   tolerance: {}
   status: reproduced
-  note: 'Deterministic run on the simulated ATmega328P at 16 MHz (3,125 cycles); the target of this work
-    was 200 us.  Fixed-point difference equations (16 x 16-bit products, byte shifts, no division or float),
-    the six joints in assembly, the outer loops staggered over the ticks.  Before: 698 us worst (issue
-    6).'
+  note: 'Deterministic run on the simulated ATmega328P at 16 MHz (3,125 cycles); the tick''s budget is
+    200 us.  Fixed-point difference equations (16 x 16-bit products, byte shifts, no division or float),
+    the six joints in assembly, the outer loops staggered over the ticks.  Before the fixed-point rewrite:
+    698 us worst.'
