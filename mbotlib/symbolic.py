@@ -1,4 +1,5 @@
-"""Symbolic (SymPy) kinematics of Chapter 2, for derivations checked against the printed equations.
+"""Symbolic (SymPy) derivations checked against the printed equations: the kinematics of
+Chapter 2, the drive model and the difference equations of Chapter 4.
 
 The shorthand of §2.5.1, ``c_i = cos(theta_i)`` and ``s_i = sin(theta_i)``, is available as
 :data:`SHORTHAND` so that printed formulas can be transcribed as written (``"c1*s2 - s1*s3"``).
@@ -103,3 +104,38 @@ def jacobian_blocks(rows: Sequence[MDHRow] | None = None
     z13, v13 = columns(shoulder)
     _, v46 = columns(arm)
     return sp.Matrix.hstack(*z13), sp.Matrix.hstack(*v13), sp.Matrix.hstack(*v46)
+
+
+# --- Chapter 4: the DC drive and the digital controller ---------------------------------
+
+#: The Laplace variable and the symbols of the drive model, Eq. (69)–(72).
+S = sp.Symbol("s")
+V_A, I_A, OMEGA_M, C_M, V_B = sp.symbols("V_a I_a Omega_m C_m V_b")
+#: ``z``, the delayed error and output of a first-order recursion (Eq. (101)).
+Z = sp.Symbol("z")
+E_K, E_KM1, U_KM1 = sp.symbols("e_k e_km1 u_km1")
+
+
+def motor_equations(load: sp.Expr = sp.Integer(0)) -> list[sp.Eq]:
+    """Eq. (69)–(72) in ``s``: armature circuit, rotor, torque constant and back-EMF; ``load``
+    is a torque on the rotor (the reflected load of Eq. (80))."""
+    r_a, l_a, k_m, j, b = sp.symbols("R_a L_a k_m J B")
+    return [sp.Eq(V_A, r_a * I_A + S * l_a * I_A + V_B),
+            sp.Eq(S * j * OMEGA_M, C_M - b * OMEGA_M - load),
+            sp.Eq(C_M, k_m * I_A), sp.Eq(V_B, k_m * OMEGA_M)]
+
+
+def speed_per_volt(equations: Sequence[sp.Eq]) -> sp.Expr:
+    """``Ω_m / V_a`` of the drive equations (Eq. (76) for :func:`motor_equations`)."""
+    solution = sp.solve(list(equations), [I_A, OMEGA_M, C_M, V_B], dict=True)[0]
+    return sp.factor(solution[OMEGA_M] / V_A)
+
+
+def first_order_recursion(d: sp.Expr) -> sp.Expr:
+    """``u[k]`` of a first-order ``D(z)`` in ``Z``, from ``den(q) U = num(q) E`` with
+    ``q = z⁻¹`` (the form of Eq. (101)–(102)), in ``E_K``, ``E_KM1``, ``U_KM1``."""
+    q = sp.Symbol("q")
+    num_q, den_q = sp.fraction(sp.together(d.subs(Z, 1 / q)))
+    n = sp.Poly(sp.expand(num_q), q).all_coeffs()[::-1] + [0]
+    den = sp.Poly(sp.expand(den_q), q).all_coeffs()[::-1] + [0]
+    return sp.expand((n[0] * E_K + n[1] * E_KM1 - den[1] * U_KM1) / den[0])
