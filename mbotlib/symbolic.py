@@ -116,7 +116,7 @@ Z = sp.Symbol("z")
 E_K, E_KM1, U_KM1 = sp.symbols("e_k e_km1 u_km1")
 
 
-def motor_equations(load: sp.Expr = sp.Integer(0)) -> list[sp.Eq]:
+def motor_equations(load: sp.Expr | int = 0) -> list[sp.Eq]:
     """Eq. (69)–(72) in ``s``: armature circuit, rotor, torque constant and back-EMF; ``load``
     is a torque on the rotor (the reflected load of Eq. (80))."""
     r_a, l_a, k_m, j, b = sp.symbols("R_a L_a k_m J B")
