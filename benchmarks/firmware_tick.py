@@ -12,9 +12,9 @@ Three runs of the real ELF on the simulated ATmega328P at 16 MHz, with the drive
               sends it, for a few seconds of wall time.
 Per run: the tick's duration (six joints; PB0 high) mean and worst, in cycles and µs, the worst
 of the ticks that start an outer period, the period and its jitter (PB0 rising to rising), the
-outer period (PB1), and the least time the synchronising spin had left (PC0).  Targets (issue
-7): worst tick <= 200 µs, jitter <= 1 % of the 800 µs period.  Before this work (issue 6): the
-tick took 577 µs mean, 698 µs worst, period 793 .. 804 µs under test traffic.
+outer period (PB1), and the least time the synchronising spin had left (PC0).  Budgets: worst
+tick <= 200 µs, jitter <= 1 % of the 800 µs period.  Before the fixed-point rewrite the tick
+took 577 µs mean, 698 µs worst, period 793 .. 804 µs under test traffic.
 """
 
 from __future__ import annotations

@@ -6,16 +6,18 @@ One concept per module:
 
 * the thesis as data: ``data`` (tables and scalars), ``units``, ``claims`` (the ledger);
 * Chapter 2: ``transforms``, ``kinematics``, ``symbolic`` (SymPy derivations), ``workspace``,
-  ``dynamics``, ``trajectory``;
+  ``reconstruction`` (the lost cells of Table 2.1), ``dynamics``, ``trajectory``;
 * Chapter 3: ``registration``;
-* Chapter 4 and Appendix A: ``identification``, ``drive``, ``control``;
+* Chapter 4 and Appendix A: ``identification``, ``drive``, ``control`` (design),
+  ``simulation`` (the cascaded loop in time);
 * Chapter 6: ``resolved_rate``; ``runtime`` (allocator setting).
 
 Two layers sit on top of these and are never imported by them:
 
 * ``controller``: the firmware's side (Chapter 5 and Appendix C): ``protocol``, ``client``,
   ``sim`` (the simavr harness), ``fil`` (firmware in the loop), ``cli`` (the ``mbot`` command);
-* ``presentation``: what the book shows: ``plotting``, ``diagrams``, ``viz`` (meshcat).
+* ``presentation``: what the book shows: ``plotting``, ``tables`` (Markdown), ``diagrams``,
+  ``viz`` (the 3-D model) and ``static_scene`` (its offline HTML).
 
 All quantities are SI (m, kg, s, rad) unless a name says otherwise.
 """

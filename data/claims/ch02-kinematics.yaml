@@ -390,7 +390,7 @@ claims:
   quantity: max |det J| at q4 = pi (other joints random)
   unit: m^3
   thesis: 0.0
-  ours: 5.50250695195e-22
+  ours: 3.55075907117e-22
   tolerance:
     abs: 1.0e-15
   regression:
@@ -417,7 +417,7 @@ claims:
   quantity: max |det J| at q5 = pi/2, q6 = pi (other joints random)
   unit: m^3
   thesis: 0.0
-  ours: 5.01045529723e-20
+  ours: 5.63615849917e-20
   tolerance:
     abs: 1.0e-15
   regression:
