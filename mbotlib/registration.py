@@ -189,10 +189,12 @@ def tre(transform: ArrayLike, true_transform: ArrayLike, points: ArrayLike) -> A
 def rotation_error(rotation: ArrayLike, true_rotation: ArrayLike) -> Array | float:
     """The angle [rad] of the rotation ``R Rₜᵀ`` between an estimated and the true rotation
     (``(3, 3)`` or batched ``(..., 3, 3)``)."""
-    r = np.asarray(rotation, dtype=float)
-    relative = r @ np.swapaxes(np.asarray(true_rotation, dtype=float), -1, -2)
-    angle = Rotation.from_matrix(relative.reshape(-1, 3, 3)).magnitude().reshape(r.shape[:-2])
-    return float(angle) if angle.ndim == 0 else angle
+    relative = np.asarray(rotation, dtype=float) @ np.swapaxes(
+        np.asarray(true_rotation, dtype=float), -1, -2)
+    if relative.ndim == 2:
+        return float(Rotation.from_matrix(relative).magnitude())
+    angles = Rotation.from_matrix(relative.reshape(-1, 3, 3)).magnitude()
+    return angles.reshape(relative.shape[:-2])
 
 
 def expected_fre(fle: ArrayLike, n: int) -> Array | float:

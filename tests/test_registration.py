@@ -334,3 +334,12 @@ def test_svd_rotation_as_printed_may_reflect_and_the_guard_fixes_it():
     printed = svd_rotation(model, target, reflection_guard=False)
     np.testing.assert_allclose(printed, np.diag([-1.0, 1.0, 1.0]), atol=1e-12)
     assert np.linalg.det(svd_rotation(model, target)) == pytest.approx(1.0)
+
+
+def test_rotation_error_single_and_batched():
+    from mbotlib.registration import rotation_error
+    from mbotlib.transforms import rot_x, rot_z
+
+    assert rotation_error(rot_z(0.3), np.eye(3)) == pytest.approx(0.3)
+    batch = rotation_error(rot_x(np.full((2, 3), 0.2)), np.eye(3))
+    assert batch.shape == (2, 3) and np.allclose(batch, 0.2)

@@ -153,3 +153,16 @@ def root_locus(sys: ct.TransferFunction, requirements: LoopRequirements, gain: f
     handles = dict(zip(*ax.get_legend_handles_labels()[::-1], strict=True))
     ax.legend(handles.values(), handles.keys(), loc="upper left")
     return ax
+
+
+def surface_pair(x_deg: np.ndarray, y_deg: np.ndarray,
+                 surfaces: dict[str, np.ndarray], axis_labels: tuple[str, str], title: str,
+                 cmap: str = "viridis") -> None:
+    """Two surfaces side by side over the same joint grid (the loading plots of Figs 2.3–2.5):
+    ``surfaces`` maps each z-axis label (with its unit) to its values on ``(x_deg, y_deg)``."""
+    fig = plt.figure(figsize=(10, 4.2))
+    for k, (label, values) in enumerate(surfaces.items()):
+        ax = fig.add_subplot(1, len(surfaces), k + 1, projection="3d")
+        ax.plot_surface(x_deg, y_deg, values, cmap=cmap, linewidth=0)
+        ax.set(xlabel=axis_labels[0], ylabel=axis_labels[1], zlabel=label)
+    fig.suptitle(title)
