@@ -15,7 +15,8 @@ One concept per module:
 Two layers sit on top of these and are never imported by them:
 
 * ``controller``: the firmware's side (Chapter 5 and Appendix C): ``protocol``, ``client``,
-  ``sim`` (the simavr harness), ``fil`` (firmware in the loop), ``cli`` (the ``mbot`` command);
+  ``firmware`` (its numbers, from its source), ``sim`` (the simavr harness), ``fil`` (firmware
+  in the loop), ``cli`` (the ``mbot`` command);
 * ``presentation``: what the book shows: ``plotting``, ``tables`` (Markdown), ``diagrams``,
   ``viz`` (the 3-D model) and ``static_scene`` (its offline HTML).
 
