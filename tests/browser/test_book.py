@@ -241,7 +241,9 @@ def test_page(docname: str, origin: str, browser: BrowserContext) -> None:
         page.goto(f"{origin}/{docname}.html", wait_until="load")
         for frame in page.locator("iframe.mbot-meshcat").element_handles():
             try:
-                frame.content_frame().wait_for_function(
+                content = frame.content_frame()
+                assert content is not None, "a meshcat iframe without a document"
+                content.wait_for_function(
                     "() => window.viewer !== undefined && document.querySelector('canvas')")
             except Error as error:
                 problems.append(f"meshcat viewer without canvas: {error.message.splitlines()[0]}")
