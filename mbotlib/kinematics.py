@@ -147,11 +147,12 @@ def _fkine_kernel(model: MDHModel, tool: bool):  # noqa: ANN202
     def components(*cs: Component) -> list[Component]:
         _, origins, columns = _frames(cs[:N_JOINTS], cs[N_JOINTS:], model)
         position = origins[-1]
+        axes: tuple[Vec, ...] = columns
         if tool:
             position = _c.vadd(position, *(_c.scale(tt[j], columns[j]) for j in range(3)))
-            columns = tuple(_c.vadd(*(_c.scale(rt[j][k], columns[j]) for j in range(3)))
-                            for k in range(3))
-        return [value for vec in (*columns, position) for value in vec]
+            axes = tuple(_c.vadd(*(_c.scale(rt[j][k], columns[j]) for j in range(3)))
+                         for k in range(3))
+        return [value for vec in (*axes, position) for value in vec]
 
     return _c.trace(components, 2 * N_JOINTS)
 
@@ -171,7 +172,7 @@ def _joint_trig(q: Array, shape: tuple[int, ...], model: MDHModel) -> list[Compo
     """``cos`` then ``sin`` of ``q + offset``: floats for one pose, ``(N,)`` rows for a batch."""
     if shape == ():
         theta = (q[0] + model.offset).tolist()
-        return [math.cos(t) for t in theta] + [math.sin(t) for t in theta]
+        return [*(math.cos(t) for t in theta), *(math.sin(t) for t in theta)]
     ct, st = _c.cos_sin(np.ascontiguousarray((q + model.offset).T))
     return [*ct, *st]
 
