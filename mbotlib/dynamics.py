@@ -190,23 +190,6 @@ def gravity_torque(q: ArrayLike, kin: MDHModel | None = None,
     return rnea(q, np.zeros_like(q), np.zeros_like(q), kin, links)
 
 
-#: The joint range of the gravity and inertia loading plots of §2.8 (Figs 2.3, 2.4): ±2π/3.
-LOADING_RANGE = 2 * math.pi / 3
-
-
-def joint_sweep(joint: int, base: ArrayLike | None = None, samples: int = 241,
-                limit: float = LOADING_RANGE) -> Array:
-    """Poses ``(samples, 6)``: ``base`` (default the straight arm, ``q = 0``) with joint
-    ``joint`` (1..6) swept over ``[-limit, limit]``, as the loading plots of §2.8.3 sweep
-    it ("as the arm is reached out horizontally": the straight arm swept in ``q_2``)."""
-    if not 1 <= joint <= 6:
-        raise ValueError(f"joint must be 1 to 6, got {joint!r}")
-    poses = np.tile(np.zeros(6) if base is None else np.asarray(base, dtype=float),
-                    (samples, 1))
-    poses[:, joint - 1] = np.linspace(-limit, limit, samples)
-    return poses
-
-
 def mass_matrix(q: ArrayLike, kin: MDHModel | None = None,
                 links: LinkInertia | None = None) -> Array:
     """Joint-space inertia ``M(q)`` of Eq. (36) (§2.8.4), ``(6, 6)`` or ``(N, 6, 6)``:

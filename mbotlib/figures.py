@@ -15,9 +15,9 @@ from pathlib import Path
 
 import yaml
 
-from .data import DATA_DIR, DataError
+from .data import DataError, data_dir
 
-FIGURES_FILE = DATA_DIR / "figures.yaml"
+FIGURES_FILE = "figures.yaml"  # in mbotlib.data.data_dir()
 #: What the book does with a figure.
 STATUSES = {
     "regenerated": "computed again from the thesis's data and models",
@@ -43,7 +43,7 @@ class Figure:
 
 def load_figures(path: Path | None = None) -> list[Figure]:
     """The figures in the order of the List of Figures; a malformed entry raises DataError."""
-    path = Path(path or FIGURES_FILE)
+    path = Path(path or data_dir() / FIGURES_FILE)
     try:
         raw = yaml.safe_load(path.read_text(encoding="utf-8"))
     except yaml.YAMLError as error:

@@ -18,8 +18,9 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.optimize import brentq
 
-from .dynamics import gravity_torque, joint_sweep, mean_joint_inertia
+from .dynamics import gravity_torque, mean_joint_inertia
 from .kinematics import MDHModel, mbot
+from .workspace import joint_sweep
 
 #: The range searched for ``d_5`` [m]: a hand-sized arm (Fig. 5.2).
 D5_BRACKET = (0.02, 0.12)

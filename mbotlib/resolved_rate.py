@@ -17,9 +17,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .control import Cascade, simulate_cascade
+from .control import Cascade
 from .drive import Drive
 from .kinematics import MDHModel, fkine, jacobian, mbot
+from .simulation import simulate_cascade
 
 Array = NDArray[np.float64]
 
@@ -115,10 +116,11 @@ def resolved_rate(q0: ArrayLike, path: CartesianPath, model: MDHModel | None = N
 def through_servos(run: RateResult, path: CartesianPath, drive: Drive, cascade: Cascade,
                    model: MDHModel | None = None, **servo: Any) -> RateResult:
     """A resolved-rate run (§6.3) with each joint following its angles through the cascaded
-    joint servo of §4.2 (:func:`mbotlib.control.simulate_cascade`, with the rates fed
+    joint servo of §4.2 (:func:`mbotlib.simulation.simulate_cascade`, with the rates fed
     forward), instead of ideally; ``error`` is then the Cartesian error the servos leave.
 
-    ``servo`` passes options to ``simulate_cascade`` (``voltage_limit``, ``friction``, ...).
+    ``servo`` passes options to ``simulate_cascade`` (``actuator``, ``sensor``, ``friction``,
+    ...).
     """
     model = model or mbot()
     q = np.empty_like(run.q)

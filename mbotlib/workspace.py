@@ -1,13 +1,17 @@
-"""Workspace analysis (§2.1, §6.1.2): reachable lattices and whether an envelope fits in them."""
+"""Workspace analysis (§2.1, §6.1.2): reachable lattices and whether an envelope fits in them;
+the one-joint sweeps of the loading plots (§2.8)."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .kinematics import MDHModel, fkine, mbot, wrist_position_reachable
+
+Array = NDArray[np.float64]
 
 
 @dataclass(frozen=True)
@@ -58,3 +62,20 @@ def reachable_lattice(model: MDHModel | None = None, spacing: float = 0.0025,
     grid = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1)
     reachable = wrist_position_reachable(grid, model, samples=samples)
     return ReachableLattice(axes=axes, spacing=spacing, reachable=reachable)  # type: ignore[arg-type]
+
+
+#: The joint range of the gravity and inertia loading plots of §2.8 (Figs 2.3, 2.4): ±2π/3.
+LOADING_RANGE = 2 * math.pi / 3
+
+
+def joint_sweep(joint: int, base: ArrayLike | None = None, samples: int = 241,
+                limit: float = LOADING_RANGE) -> Array:
+    """Poses ``(samples, 6)``: ``base`` (default the straight arm, ``q = 0``) with joint
+    ``joint`` (1..6) swept over ``[-limit, limit]``, as the loading plots of §2.8.3 sweep
+    it ("as the arm is reached out horizontally": the straight arm swept in ``q_2``)."""
+    if not 1 <= joint <= 6:
+        raise ValueError(f"joint must be 1 to 6, got {joint!r}")
+    poses = np.tile(np.zeros(6) if base is None else np.asarray(base, dtype=float),
+                    (samples, 1))
+    poses[:, joint - 1] = np.linspace(-limit, limit, samples)
+    return poses

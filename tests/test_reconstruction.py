@@ -23,3 +23,14 @@ def test_with_d5_changes_only_d5_and_solve_d5_rejects_an_unreachable_value():
     assert model.d5 == pytest.approx(0.07) and model.a3 == kinematics.mbot().a3
     with pytest.raises(ValueError, match="no d5"):
         reconstruction.solve_d5(reconstruction.straight_arm_gravity, 10.0)
+
+
+def test_joint_sweep_sweeps_one_joint_of_the_base_pose():
+    from mbotlib.workspace import LOADING_RANGE, joint_sweep
+
+    poses = joint_sweep(5, base=[0.1, 0.2, 0.3, 0.4, 0.5, 0.6], samples=5)
+    assert poses.shape == (5, 6)
+    np.testing.assert_allclose(poses[:, 4], np.linspace(-LOADING_RANGE, LOADING_RANGE, 5))
+    np.testing.assert_allclose(poses[:, [0, 1, 2, 3, 5]], [[0.1, 0.2, 0.3, 0.4, 0.6]] * 5)
+    with pytest.raises(ValueError, match="joint must be 1 to 6"):
+        joint_sweep(0)

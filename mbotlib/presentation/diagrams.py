@@ -160,8 +160,9 @@ def control_outline(ax: Axes | None = None, title: str = "") -> Axes:
         "motor": Block(9.6, 2, "geared DC motor\n(the plant)"),
         "sensor": Block(6.4, 0.3, "position sensor"),
     }
-    links: list[Link] = [("traj", "ctrl", "θ, θ̇, θ̈"), ("ctrl", "amp", "v_in"), ("amp", "motor", "v_a"),
-             ("motor", "sensor", "θ", [(9.6, 0.3)]), ("sensor", "ctrl", "θ measured", [(3.2, 0.3)])]
+    links: list[Link] = [("traj", "ctrl", "θ, θ̇, θ̈"), ("ctrl", "amp", "v_in"),
+                         ("amp", "motor", "v_a"), ("motor", "sensor", "θ", [(9.6, 0.3)]),
+                         ("sensor", "ctrl", "θ measured", [(3.2, 0.3)])]
     return draw_blocks(blocks, links, ax, title)
 
 
@@ -182,8 +183,9 @@ def drive_model(drive: Drive, amplifier_gain: float = 1.0, ax: Axes | None = Non
         "int": Block(16.75, 2, "1 / s", width=1.0),
         "emf": Block(7.7, 0.2, f"k_m (back-EMF)\n{_number(p.k_m, 4)} V·s", width=2.6, height=0.9),
     }
-    links: list[Link] = [("amp", "sum_v", ""), ("sum_v", "elec", "v_a − v_b"), ("elec", "torque", "I_a"),
-             ("torque", "mech", "τ_m"), ("mech", "gear", "ω_m"), ("gear", "int", "ω"),
+    links: list[Link] = [("amp", "sum_v", ""), ("sum_v", "elec", "v_a − v_b"),
+             ("elec", "torque", "I_a"), ("torque", "mech", "τ_m"), ("mech", "gear", "ω_m"),
+             ("gear", "int", "ω"),
              ("mech", "emf", "", [(13.25, 2.0), (13.25, 0.2)]),
              ("emf", "sum_v", "−v_b", [(1.5, 0.2)])]
     ax = draw_blocks(blocks, links, ax, title)
