@@ -400,33 +400,6 @@ def evidence_summary(ledger: dict[str, Claim] | None = None) -> str:
             f"more agree but are not evidence that the thesis holds ({', '.join(others)}).")
 
 
-def readme_counts(ledger: dict[str, Claim] | None = None) -> str:
-    """The counts as README.md states them (a test keeps the two equal)."""
-    ledger = load_ledger() if ledger is None else ledger
-    by_status, _ = counts(ledger)
-    held = len(holding(ledger))
-    return (f"The ledger holds {len(ledger)} claims: {by_status['reproduced']} reproduced, "
-            f"of which "
-            f"{held} from the thesis's own inputs (evidence `independent`, the only ones counted "
-            f"as evidence that the thesis holds) and {by_status['reproduced'] - held} that agree "
-            f"but restate an input, confirm a value fitted to them, describe this project's "
-            f"firmware or hold a simulation against a measurement; {by_status['deviates']} "
-            f"deviate and {by_status['not-reproducible']} are not reproducible.")
-
-
-def evidence_table(ledger: dict[str, Claim] | None = None) -> str:
-    """The counts by evidence kind and status as a Markdown table, with what each kind means."""
-    ledger = load_ledger() if ledger is None else ledger
-    by_kind = evidence_counts(ledger)
-    lines = ["| evidence | meaning | " + " | ".join(STATUSES) + " | total |",
-             "|---|---|" + "---:|" * (len(STATUSES) + 1)]
-    for kind, meaning in EVIDENCE.items():
-        row = by_kind[kind]
-        lines.append(f"| `{kind}` | {meaning} | " + " | ".join(str(row[s]) for s in STATUSES)
-                     + f" | {sum(row.values())} |")
-    return "\n".join(lines)
-
-
 def chapter_key(chapter: str) -> tuple[int, int, str]:
     """Sort key: the front matter ("0") and chapters 1..7 first, then appendices A..D."""
     return (0, int(chapter), "") if chapter.isdigit() else (1, 0, chapter)
@@ -446,60 +419,6 @@ def chapter_name(chapter: str) -> str:
         return CHAPTERS["0"]
     kind = "Chapter" if chapter.isdigit() else "Appendix"
     return f"{kind} {chapter}" + (f": {CHAPTERS[chapter]}" if chapter in CHAPTERS else "")
-
-
-def counts_table(ledger: dict[str, Claim] | None = None) -> str:
-    """The counts by chapter and status as a Markdown table, with a row of totals."""
-    ledger = load_ledger() if ledger is None else ledger
-    by_status, by_chapter = counts(ledger)
-    lines = ["| chapter | " + " | ".join(STATUSES) + " | total |",
-             "|---|" + "---:|" * (len(STATUSES) + 1)]
-    for chapter in sorted(by_chapter, key=chapter_key):
-        row = by_chapter[chapter]
-        lines.append(f"| {chapter_name(chapter)} | " + " | ".join(str(row[s]) for s in STATUSES)
-                     + f" | {sum(row.values())} |")
-    lines.append("| **all** | " + " | ".join(f"**{by_status[s]}**" for s in STATUSES)
-                 + f" | **{len(ledger)}** |")
-    return "\n".join(lines)
-
-
-#: The columns :func:`markdown_table` can show: ``claim`` is the id with its source, ``cause``
-#: the note under another heading.
-TABLE_COLUMNS = ("id", "source", "claim", "quantity", "thesis", "ours", "status", "evidence",
-                 "note", "cause")
-
-
-def markdown_table(claims: list[Claim],
-                   columns: tuple[str, ...] = ("id", "source", "quantity", "thesis", "ours",
-                                               "status", "note")) -> str:
-    """The claims as a Markdown table of ``columns`` (from :data:`TABLE_COLUMNS`).  Values
-    carry their unit; formulas are shown as code."""
-    unknown = set(columns) - set(TABLE_COLUMNS)
-    if unknown:
-        raise ValueError(f"unknown column(s) {sorted(unknown)}; choose from {list(TABLE_COLUMNS)}")
-
-    def value(c: Claim, v: Any) -> str:
-        if v is None:
-            return "—"
-        if c.kind == "expression":
-            return "`" + str(v).replace("`", "'") + "`"
-        return brief(v) + ("" if c.unit in ("-", "") else f" {c.unit}")
-
-    def cells(c: Claim) -> dict[str, str]:
-        return {"id": f"`{c.id}`", "source": c.source, "claim": f"`{c.id}` ({c.source})",
-                "quantity": c.quantity,
-                "thesis": value(c, c.thesis), "ours": value(c, c.ours),
-                "status": f"{MARKS.get(c.status, '?')} {c.status}", "evidence": c.evidence,
-                "note": c.note,
-                "cause": c.note}
-
-    lines = ["| " + " | ".join(columns) + " |",
-             "|" + "---|" * len(columns)]
-    for c in claims:
-        row = cells(c)
-        lines.append("| " + " | ".join(row[k].replace("|", "\\|").replace("\n", " ")
-                                      for k in columns) + " |")
-    return "\n".join(lines)
 
 
 def main(argv: list[str] | None = None) -> int:

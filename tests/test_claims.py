@@ -8,6 +8,7 @@ import pytest
 
 from mbotlib import claims
 from mbotlib.claims import ClaimError
+from mbotlib.presentation import ledger_tables
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -191,7 +192,7 @@ def test_chapter_names_and_counts_table(ledger_dir):
     assert claims.chapter_name("4") == "Chapter 4: Controller design"
     assert claims.chapter_name("A") == "Appendix A: Drive parameter identification"
     assert claims.chapter_name("9") == "Chapter 9"
-    table = claims.counts_table().splitlines()
+    table = ledger_tables.counts_table().splitlines()
     assert table[2] == "| Chapter 9 | 5 | 1 | 1 | 7 |"
     assert table[-1] == "| **all** | **5** | **1** | **1** | **7** |"
 
@@ -217,7 +218,7 @@ def test_only_independent_reproductions_hold(ledger_dir):
     by_kind = claims.evidence_counts()
     assert by_kind["companion"]["reproduced"] == 1
     assert by_kind["simulation-vs-measurement"]["not-reproducible"] == 1
-    table = claims.evidence_table().splitlines()
+    table = ledger_tables.evidence_table().splitlines()
     assert table[2].startswith("| `independent` |") and table[2].endswith("| 4 | 1 | 0 | 5 |")
 
 
@@ -280,5 +281,5 @@ def test_every_ledger_id_cited_in_data_exists():
 
 def test_readme_states_the_ledger_counts():
     readme = " ".join((ROOT / "README.md").read_text(encoding="utf-8").split())
-    expected = claims.readme_counts()
+    expected = ledger_tables.readme_counts()
     assert expected in readme, f"README.md should say: {expected}"

@@ -15,11 +15,13 @@ def _cell(value: object, digits: int | None) -> str:
 
 
 def markdown_table(header: Sequence[str], rows: Iterable[Sequence[object]], *,
-                   digits: int | None = None) -> str:
+                   digits: int | None = None, right: int = 0) -> str:
     """A Markdown table: ``header`` and one line per row (``|`` in a cell escaped; floats
-    with ``digits`` decimals when given, other cells as ``str``)."""
+    with ``digits`` decimals when given, other cells as ``str``); the last ``right`` columns
+    are right-aligned (counts)."""
     header = [str(h) for h in header]
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    rule = "---|" * (len(header) - right) + "---:|" * right
+    lines = ["| " + " | ".join(header) + " |", "|" + rule]
     for row in rows:
         cells = [_cell(value, digits) for value in row]
         if len(cells) != len(header):

@@ -1,0 +1,86 @@
+"""The reproduction ledger as the book and the README show it: Markdown tables of claims and
+of the counts by chapter and by evidence kind, and the README's sentence of counts."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from ..claims import (
+    EVIDENCE,
+    MARKS,
+    STATUSES,
+    Claim,
+    brief,
+    chapter_key,
+    chapter_name,
+    counts,
+    evidence_counts,
+    holding,
+    load_ledger,
+)
+from .tables import markdown_table
+
+#: The columns :func:`claims_table` can show: ``claim`` is the id with its source, ``cause``
+#: the note under another heading.
+TABLE_COLUMNS = ("id", "source", "claim", "quantity", "thesis", "ours", "status", "evidence",
+                 "note", "cause")
+
+
+def _value(claim: Claim, value: Any) -> str:
+    if value is None:
+        return "—"
+    if claim.kind == "expression":
+        return "`" + str(value).replace("`", "'") + "`"
+    return brief(value) + ("" if claim.unit in ("-", "") else f" {claim.unit}")
+
+
+def claims_table(claims: list[Claim],
+                 columns: tuple[str, ...] = ("id", "source", "quantity", "thesis", "ours",
+                                             "status", "note")) -> str:
+    """The claims as a Markdown table of ``columns`` (from :data:`TABLE_COLUMNS`).  Values
+    carry their unit; formulas are shown as code."""
+    unknown = set(columns) - set(TABLE_COLUMNS)
+    if unknown:
+        raise ValueError(f"unknown column(s) {sorted(unknown)}; choose from {list(TABLE_COLUMNS)}")
+    rows = []
+    for c in claims:
+        cells = {"id": f"`{c.id}`", "source": c.source, "claim": f"`{c.id}` ({c.source})",
+                 "quantity": c.quantity, "thesis": _value(c, c.thesis), "ours": _value(c, c.ours),
+                 "status": f"{MARKS.get(c.status, '?')} {c.status}", "evidence": c.evidence,
+                 "note": c.note, "cause": c.note}
+        rows.append([cells[k] for k in columns])
+    return markdown_table(columns, rows)
+
+
+def counts_table(ledger: dict[str, Claim] | None = None) -> str:
+    """The counts by chapter and status as a Markdown table, with a row of totals."""
+    ledger = load_ledger() if ledger is None else ledger
+    by_status, by_chapter = counts(ledger)
+    rows = [[chapter_name(chapter), *(by_chapter[chapter][s] for s in STATUSES),
+             sum(by_chapter[chapter].values())]
+            for chapter in sorted(by_chapter, key=chapter_key)]
+    rows.append(["**all**", *(f"**{by_status[s]}**" for s in STATUSES), f"**{len(ledger)}**"])
+    return markdown_table(("chapter", *STATUSES, "total"), rows, right=len(STATUSES) + 1)
+
+
+def evidence_table(ledger: dict[str, Claim] | None = None) -> str:
+    """The counts by evidence kind and status as a Markdown table, with what each kind means."""
+    by_kind = evidence_counts(load_ledger() if ledger is None else ledger)
+    rows = [[f"`{kind}`", meaning, *(by_kind[kind][s] for s in STATUSES),
+             sum(by_kind[kind].values())] for kind, meaning in EVIDENCE.items()]
+    return markdown_table(("evidence", "meaning", *STATUSES, "total"), rows,
+                          right=len(STATUSES) + 1)
+
+
+def readme_counts(ledger: dict[str, Claim] | None = None) -> str:
+    """The counts as README.md states them (a test keeps the two equal)."""
+    ledger = load_ledger() if ledger is None else ledger
+    by_status, _ = counts(ledger)
+    held = len(holding(ledger))
+    return (f"The ledger holds {len(ledger)} claims: {by_status['reproduced']} reproduced, "
+            f"of which "
+            f"{held} from the thesis's own inputs (evidence `independent`, the only ones counted "
+            f"as evidence that the thesis holds) and {by_status['reproduced'] - held} that agree "
+            f"but restate an input, confirm a value fitted to them, describe this project's "
+            f"firmware or hold a simulation against a measurement; {by_status['deviates']} "
+            f"deviate and {by_status['not-reproducible']} are not reproducible.")
