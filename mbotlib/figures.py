@@ -86,17 +86,6 @@ def figures() -> tuple[Figure, ...]:
     return tuple(load_figures())
 
 
-def markdown_table(entries: list[Figure] | tuple[Figure, ...] | None = None) -> str:
-    """The figure table as Markdown: number, caption, status, where it is made, reason."""
-    entries = figures() if entries is None else entries
-    lines = ["| figure | caption | status | made by | reason |", "|---|---|---|---|---|"]
-    for f in entries:
-        made = (f"`{f.notebook}`: " + ", ".join(f"`{n}`" for n in f.names)) if f.names else "—"
-        lines.append(f"| {f.number} | {f.caption} | {f.status} | {made} | "
-                     + f.reason.replace("|", "\\|") + " |")
-    return "\n".join(lines)
-
-
 def counts(entries: list[Figure] | tuple[Figure, ...] | None = None) -> dict[str, int]:
     """How many figures have each status."""
     entries = figures() if entries is None else entries

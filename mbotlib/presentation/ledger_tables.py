@@ -1,5 +1,6 @@
-"""The reproduction ledger as the book and the README show it: Markdown tables of claims and
-of the counts by chapter and by evidence kind, and the README's sentence of counts."""
+"""The reproduction ledger as the book and the README show it: Markdown tables of claims, of the
+counts by chapter and by evidence kind, and of the thesis's figures, and the README's sentence
+of counts."""
 
 from __future__ import annotations
 
@@ -18,6 +19,7 @@ from ..claims import (
     holding,
     load_ledger,
 )
+from ..figures import Figure, figures
 from .tables import markdown_table
 
 #: The columns :func:`claims_table` can show: ``claim`` is the id with its source, ``cause``
@@ -84,3 +86,12 @@ def readme_counts(ledger: dict[str, Claim] | None = None) -> str:
             f"but restate an input, confirm a value fitted to them, describe this project's "
             f"firmware or hold a simulation against a measurement; {by_status['deviates']} "
             f"deviate and {by_status['not-reproducible']} are not reproducible.")
+
+
+def figures_table(entries: list[Figure] | tuple[Figure, ...] | None = None) -> str:
+    """The figure table as Markdown: number, caption, status, where it is made, reason."""
+    entries = figures() if entries is None else entries
+    rows = [(f.number, f.caption, f.status,
+             (f"`{f.notebook}`: " + ", ".join(f"`{n}`" for n in f.names)) if f.names else "—",
+             f.reason) for f in entries]
+    return markdown_table(("figure", "caption", "status", "made by", "reason"), rows)
