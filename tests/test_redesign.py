@@ -7,13 +7,14 @@ import control as ct
 import pytest
 
 from mbotlib import control, redesign
+from mbotlib.controller import firmware
 
 
 def test_firmware_gains_are_generated_from_the_design():
     """controller_gains.h is exactly what the generator writes from the designs: a design change
     (or a hand edit of the header) fails here until `python -m mbotlib.redesign` is run."""
-    assert redesign.GAINS_HEADER.read_text() == redesign.firmware_header()
-    header = redesign.read_firmware_header()
+    assert firmware.GAINS_HEADER.read_text() == redesign.firmware_header()
+    header = redesign.read_firmware_header(firmware.GAINS_HEADER)
     assert header["thesis"] == redesign.fixed_point(redesign.thesis_design())
     assert header["redesign"] == redesign.fixed_point(redesign.design())
 
@@ -21,7 +22,7 @@ def test_firmware_gains_are_generated_from_the_design():
 def test_generator_detects_a_changed_design():
     other = redesign.design(position_gain=90.0)
     assert redesign.firmware_header((other, redesign.thesis_design())) != \
-        redesign.GAINS_HEADER.read_text()
+        firmware.GAINS_HEADER.read_text()
 
 
 def test_thesis_integers_are_the_printed_coefficients():

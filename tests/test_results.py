@@ -6,25 +6,27 @@ import pytest
 
 from mbotlib import claims
 from mbotlib.data import DataError
+from mbotlib.presentation import ledger_tables
+from mbotlib.results import check_result, load_results
 
 
 def test_results_are_consistent_and_all_checked():
-    results = claims.load_results()
+    results = load_results()
     assert results and not {rid: r.problems() for rid, r in results.items() if r.problems()}
     notebook = (Path(__file__).resolve().parent.parent / "notebooks" /
                 "ch08_controller_redesign.ipynb").read_text(encoding="utf-8")
     # checked literally, or in a loop over f"<prefix>.{key}"
     assert all(rid in notebook or rid.rsplit(".", 1)[0] + ".{" in notebook for rid in results)
-    assert "| `r8.fig6_8.position_error` |" in claims.results_table(results)
+    assert "| `r8.fig6_8.position_error` |" in ledger_tables.results_table(results)
 
 
 def test_a_regression_fails():
-    result = claims.load_results()["r8.fig6_8.position_error"]
-    assert claims.check_result(result.id, result.ours) is not None
+    result = load_results()["r8.fig6_8.position_error"]
+    assert check_result(result.id, result.ours) is not None
     with pytest.raises(claims.ClaimError, match="no longer matches"):
-        claims.check_result(result.id, result.ours + 1e-3)
+        check_result(result.id, result.ours + 1e-3)
     with pytest.raises(KeyError):
-        claims.check_result("r8.no_such_result", 1.0)
+        check_result("r8.no_such_result", 1.0)
 
 
 def test_malformed_results_are_refused(tmp_path):
@@ -32,11 +34,11 @@ def test_malformed_results_are_refused(tmp_path):
     bad.write_text("results:\n- {id: x, source: s, quantity: q, unit: '-', thesis: 1, "
                    "tolerance: {abs: 0}, status: meets}\n")
     with pytest.raises(DataError, match="target"):
-        claims.load_results(bad)
+        load_results(bad)
     bad.write_text("results:\n- {id: x, source: s, quantity: q, unit: '-', target: 1, "
                    "tolerance: {abs: 0}, status: reproduced}\n")
     with pytest.raises(DataError, match="status"):
-        claims.load_results(bad)
+        load_results(bad)
     bad.write_text("results: [\n")
     with pytest.raises(DataError, match="YAML"):
-        claims.load_results(bad)
+        load_results(bad)

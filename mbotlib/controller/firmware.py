@@ -22,6 +22,8 @@ from ..data import scalar
 FIRMWARE_DIR = Path(__file__).resolve().parents[2] / "firmware"
 COEFFICIENTS_H = FIRMWARE_DIR / "mbot" / "src" / "core" / "coefficients.h"
 MAKEFILE = FIRMWARE_DIR / "Makefile"
+#: The controller gains generated from :mod:`mbotlib.redesign` (``firmware_header``).
+GAINS_HEADER = FIRMWARE_DIR / "mbot" / "src" / "core" / "controller_gains.h"
 
 #: The supply that bounds the drive voltage [V] (§5.3): the motor driver maps the DAC's range
 #: onto it (``firmware/sim/peripherals.c``).
@@ -64,3 +66,16 @@ def sub_counts_per_turn() -> int:
     """The tick's angle unit: ``kSubCountsPerCount`` sub-counts per sensor count."""
     c = firmware_constants()
     return int(2 ** c["kSensorBits"] * c["kSubCountsPerCount"])
+
+
+def write_gains_header(path: Path = GAINS_HEADER) -> Path:
+    """Write :func:`mbotlib.redesign.firmware_header` (the designs' fixed-point gains) into the
+    firmware source."""
+    from ..redesign import firmware_header
+
+    path.write_text(firmware_header())
+    return path
+
+
+if __name__ == "__main__":
+    print(write_gains_header())

@@ -20,6 +20,7 @@ from ..claims import (
     load_ledger,
 )
 from ..figures import Figure, figures
+from ..results import RESULT_MARKS, Result, load_results
 from .tables import markdown_table
 
 #: The columns :func:`claims_table` can show: ``claim`` is the id with its source, ``cause``
@@ -95,3 +96,16 @@ def figures_table(entries: list[Figure] | tuple[Figure, ...] | None = None) -> s
              (f"`{f.notebook}`: " + ", ".join(f"`{n}`" for n in f.names)) if f.names else "—",
              f.reason) for f in entries]
     return markdown_table(("figure", "caption", "status", "made by", "reason"), rows)
+
+
+def results_table(results: dict[str, Result] | None = None) -> str:
+    """The results of ``data/results.yaml`` as a Markdown table: target, ours, status."""
+    results = load_results() if results is None else results
+    rows = []
+    for r in results.values():
+        unit = "" if r.unit in ("-", "") else f" {r.unit}"
+        bound = "≤ " if r.kind == "upper-bound" else ""
+        status = f"{RESULT_MARKS[r.result_status]} {r.result_status}"
+        rows.append((f"`{r.id}`", r.quantity, f"{bound}{brief(r.thesis)}{unit}",
+                     f"{brief(r.ours)}{unit}", status))
+    return markdown_table(("result", "quantity", "target", "ours", "status"), rows)

@@ -1,0 +1,105 @@
+"""Results of our own system, beyond the thesis (``data/results.yaml``): the ledger's mechanism
+for numbers that are not the thesis's.
+
+Each result has a ``target`` (what our system must achieve, with ``kind: upper-bound`` for "at
+most") instead of ``thesis``, ``ours`` recorded by the code (``MBOT_RECORD_CLAIMS=1``), a
+``regression`` bound, and a status ``meets`` or ``misses`` (with a note saying why) derived from
+them; their evidence is ``companion`` (a property of this project's own code).
+"""
+
+from __future__ import annotations
+
+import fcntl
+from dataclasses import dataclass
+from functools import cache
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from .claims import Claim, _as_plain, _LedgerDumper, _parse, _verify, brief
+from .data import DataError, data_dir
+
+RESULTS_FILE = "results.yaml"  # in mbotlib.data.data_dir()
+#: A result's status, and the ledger status whose logic it follows.
+RESULT_STATUSES = {"meets": "reproduced", "misses": "deviates"}
+RESULT_MARKS = {"meets": "✓", "misses": "✗"}
+
+
+@dataclass
+class Result(Claim):
+    """One entry of ``data/results.yaml``; ``thesis`` holds the target."""
+
+    @property
+    def result_status(self) -> str:
+        return {v: k for k, v in RESULT_STATUSES.items()}.get(self.status, self.status)
+
+    def summary(self) -> str:
+        unit = "" if self.unit in ("-", "") else f" {self.unit}"
+        bound = "at most " if self.kind == "upper-bound" else ""
+        return (f"{RESULT_MARKS.get(self.result_status, '?')} {self.id} [{self.source}] "
+                f"{self.quantity}: target {bound}{brief(self.thesis)}{unit}, ours "
+                f"{brief(self.ours)}{unit} — {self.result_status}")
+
+
+def _result_entry(entry: dict[str, Any], path: Path) -> dict[str, Any]:
+    if not isinstance(entry, dict) or "target" not in entry or "thesis" in entry:
+        raise DataError(f"{path}: each result has a 'target' (and no 'thesis'): {entry!r}")
+    if entry.get("status") not in RESULT_STATUSES:
+        raise DataError(f"{path}, result {entry.get('id')!r}: status must be one of "
+                        f"{tuple(RESULT_STATUSES)}")
+    out = {k: v for k, v in entry.items() if k != "target"}
+    out["thesis"], out["status"] = entry["target"], RESULT_STATUSES[entry["status"]]
+    return out
+
+
+@cache
+def load_results(path: Path | None = None) -> dict[str, Result]:
+    """Every result of ``data/results.yaml``, by id."""
+    path = Path(path or data_dir() / RESULTS_FILE)
+    try:
+        raw = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    except yaml.YAMLError as error:
+        raise DataError(f"{path}: not valid YAML: {error}") from None
+    if not isinstance(raw, dict) or not isinstance(raw.get("results"), list):
+        raise DataError(f"{path}: expected a mapping with a 'results' list")
+    out: dict[str, Result] = {}
+    for entry in raw["results"]:
+        claim = _parse(_result_entry(entry, Path(path)), "results", Path(path))
+        if claim.id in out:
+            raise DataError(f"{path}: result id {claim.id!r} appears twice")
+        out[claim.id] = Result(**vars(claim))
+    return out
+
+
+def check_result(result_id: str, value: Any) -> Result:
+    """:func:`check` for a result of ``data/results.yaml``."""
+    try:
+        result = load_results()[result_id]
+    except KeyError:
+        raise KeyError(f"no result {result_id!r} in {data_dir() / RESULTS_FILE}") from None
+    _verify(result, value, _record_result)
+    return result
+
+
+def _record_result(result: Claim, value: Any) -> Claim:
+    assert result.file is not None
+    plain = _as_plain(value, result.kind)
+    with open(result.file, "r+", encoding="utf-8") as handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        raw = yaml.safe_load(handle.read())
+        for entry in raw["results"]:
+            if entry["id"] == result.id:
+                entry["ours"] = result.ours = plain
+                result.status = result.expected_status()
+                entry["status"] = {v: k for k, v in RESULT_STATUSES.items()}[result.status]
+        handle.seek(0)
+        handle.truncate()
+        order = ("id", "source", "quantity", "unit", "kind", "target", "ours", "tolerance",
+                 "regression", "status", "evidence", "note")
+        results = [{k: e[k] for k in order if k in e} for e in raw["results"]]
+        header = {k: v for k, v in raw.items() if k != "results"}
+        handle.write(yaml.dump({**header, "results": results}, Dumper=_LedgerDumper,
+                               sort_keys=False, allow_unicode=True, width=100))
+    load_results.cache_clear()
+    return result
