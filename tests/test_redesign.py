@@ -12,7 +12,8 @@ from mbotlib.controller import firmware
 
 def test_firmware_gains_are_generated_from_the_design():
     """controller_gains.h is exactly what the generator writes from the designs: a design change
-    (or a hand edit of the header) fails here until `python -m mbotlib.redesign` is run."""
+    (or a hand edit of the header) fails here until `python -m mbotlib.controller.firmware`
+    is run."""
     assert firmware.GAINS_HEADER.read_text() == redesign.firmware_header()
     header = redesign.read_firmware_header(firmware.GAINS_HEADER)
     assert header["thesis"] == redesign.fixed_point(redesign.thesis_design())
