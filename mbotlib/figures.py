@@ -15,9 +15,9 @@ from pathlib import Path
 
 import yaml
 
-from .data import DATA_DIR, DataError
+from .data import DataError, data_dir
 
-FIGURES_FILE = DATA_DIR / "figures.yaml"
+FIGURES_FILE = "figures.yaml"  # in mbotlib.data.data_dir()
 #: What the book does with a figure.
 STATUSES = {
     "regenerated": "computed again from the thesis's data and models",
@@ -43,7 +43,7 @@ class Figure:
 
 def load_figures(path: Path | None = None) -> list[Figure]:
     """The figures in the order of the List of Figures; a malformed entry raises DataError."""
-    path = Path(path or FIGURES_FILE)
+    path = Path(path or data_dir() / FIGURES_FILE)
     try:
         raw = yaml.safe_load(path.read_text(encoding="utf-8"))
     except yaml.YAMLError as error:
@@ -84,17 +84,6 @@ def load_figures(path: Path | None = None) -> list[Figure]:
 def figures() -> tuple[Figure, ...]:
     """The committed figure table."""
     return tuple(load_figures())
-
-
-def markdown_table(entries: list[Figure] | tuple[Figure, ...] | None = None) -> str:
-    """The figure table as Markdown: number, caption, status, where it is made, reason."""
-    entries = figures() if entries is None else entries
-    lines = ["| figure | caption | status | made by | reason |", "|---|---|---|---|---|"]
-    for f in entries:
-        made = (f"`{f.notebook}`: " + ", ".join(f"`{n}`" for n in f.names)) if f.names else "—"
-        lines.append(f"| {f.number} | {f.caption} | {f.status} | {made} | "
-                     + f.reason.replace("|", "\\|") + " |")
-    return "\n".join(lines)
 
 
 def counts(entries: list[Figure] | tuple[Figure, ...] | None = None) -> dict[str, int]:

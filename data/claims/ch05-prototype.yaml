@@ -49,7 +49,7 @@ claims:
     rel: 0.01
   status: reproduced
   evidence: companion
-  note: The printed loop time is fixed; the tolerance is the 1 % jitter target of this work.  The timer
+  note: The printed loop time is fixed; the tolerance is the firmware's 1 % jitter budget.  The timer
     interrupt waits until 512 cycles after the compare match and aligns to the cycle before it samples,
     so the period is exactly 12,800 cycles whatever the main loop was doing (under the hostile traffic
     the least margin it left was printed with the figures; no critical section of the main loop holds
@@ -82,12 +82,12 @@ claims:
   note: 'The worst over six deterministic runs on the simulated ATmega328P at 16 MHz of randomised hostile
     traffic (mbotlib.controller.traffic.hostile_script, seeds 400-405: every command in and out of the
     limits, malformed lines, random bytes, the real-time bytes anywhere, status queries; tests/test_firmware_safety.py
-    asserts <= 200 us and no overrun); the target of this work was 200 us.  Fixed-point difference equations
+    asserts <= 200 us and no overrun); the tick''s budget is 200 us.  Fixed-point difference equations
     (16 x 16-bit products, byte shifts, no division or float), the six joints in assembly, the outer loops
     staggered over the ticks, the streamed reference and the hard-limit checks spread over the ticks that
-    have room.  Before: 698 us worst with the first firmware; 225-228 us under this traffic with the firmware
-    before the limit and stop rework, whose reset and stop paths ran in the tick (and one seed of six
-    overran: period 798.5-801.5 us).'
+    have room.  An earlier floating-point version took 698 us at worst; an earlier version of this firmware,
+    whose reset and stop paths ran in the tick, 225-228 us under this traffic (and one seed of six overran:
+    period 798.5-801.5 us).'
 - id: ch5.driver.stall_current
   source: §5.3, p. 52
   quantity: stall current of one motor at the 5 V drive supply, V/R_a, against the motor driver IC's 0.6

@@ -5,14 +5,20 @@ Every figure carries the thesis figure number in its title and units on every ax
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable
 
+import control as ct
 import matplotlib as mpl
+import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown
+from matplotlib.axes import Axes
 
+from ..control import LoopRequirements
 from ..data import load_equations, load_table
 from ..runtime import tune_allocator
+from .tables import markdown_table
 
 #: Colours used consistently across the book: thesis values, ours, measured, simulated.
 COLORS = {"thesis": "#1f77b4", "ours": "#d62728", "measured": "#2ca02c", "simulated": "#9467bd",
@@ -57,22 +63,20 @@ def thesis_table(name: str, *, transpose: bool = False) -> Markdown:
     number = table.source.split(",")[0]
     columns = table.columns
 
-    def cell(value: object) -> str:
+    def cell(value: str | float) -> str:
         if isinstance(value, str):
             return value
-        return "—" if np.isnan(value) else f"{value:g}"
+        return "—" if math.isnan(value) else f"{value:g}"
 
     rows = [[cell(v) for v in (table[c][i] for c in columns)] for i in range(len(table))]
     if transpose:
         body = [[c] + [row[k] for row in rows] for k, c in enumerate(columns)]
         header = ["", *[str(i + 1) for i in range(len(rows))]]
     else:
-        body, header = rows, columns
-    lines = [f"**{number}: {table.caption}**", "",
-             "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    lines += ["| " + " | ".join(r) + " |" for r in body]
-    lines += ["", f"*Source: {table.source}; file `data/tables/{table.path.name}`.*"]
-    return Markdown("\n".join(lines))
+        body, header = rows, list(columns)
+    return Markdown("\n".join([f"**{number}: {table.caption}**", "", markdown_table(header, body),
+                               "", f"*Source: {table.source}; file "
+                               f"`data/tables/{table.path.name}`.*"]))
 
 
 def thesis_title(figure: str, caption: str) -> str:
@@ -130,3 +134,35 @@ def shade_s_plane_constraints(ax, *, decay_rate: float | None = None,
     ax.plot([], [], color=COLORS["limit"], alpha=0.4, linewidth=8, label=label)
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
+
+
+def root_locus(sys: ct.TransferFunction, requirements: LoopRequirements, gain: float,
+               xlim: tuple[float, float], ylim: tuple[float, float], title: str) -> Axes:
+    """The root locus of ``sys`` under proportional feedback (Figs 4.8, 4.9, 4.13) with the
+    region that violates the §4.1 ``requirements`` shaded and the closed-loop poles at
+    ``gain`` marked; axes in 1/s."""
+    _, ax = plt.subplots()
+    ct.root_locus_plot(sys, ax=ax, xlim=xlim, ylim=ylim, label="root locus")
+    shade_s_plane_constraints(ax, decay_rate=requirements.decay_rate,
+                              damping_ratio=requirements.damping_ratio,
+                              natural_frequency=requirements.natural_frequency)
+    closed = ct.feedback(gain * sys).poles()
+    ax.plot(closed.real, closed.imag, "s", color=COLORS["ours"],
+            label=f"closed loop, K = {gain:g}")
+    ax.set(xlabel="real axis [1/s]", ylabel="imaginary axis [1/s]", title=title)
+    handles = dict(zip(*ax.get_legend_handles_labels()[::-1], strict=True))
+    ax.legend(handles.values(), handles.keys(), loc="upper left")
+    return ax
+
+
+def surface_pair(x_deg: np.ndarray, y_deg: np.ndarray,
+                 surfaces: dict[str, np.ndarray], axis_labels: tuple[str, str], title: str,
+                 cmap: str = "viridis") -> None:
+    """Two surfaces side by side over the same joint grid (the loading plots of Figs 2.3–2.5):
+    ``surfaces`` maps each z-axis label (with its unit) to its values on ``(x_deg, y_deg)``."""
+    fig = plt.figure(figsize=(10, 4.2))
+    for k, (label, values) in enumerate(surfaces.items()):
+        ax = fig.add_subplot(1, len(surfaces), k + 1, projection="3d")
+        ax.plot_surface(x_deg, y_deg, values, cmap=cmap, linewidth=0)
+        ax.set(xlabel=axis_labels[0], ylabel=axis_labels[1], zlabel=label)
+    fig.suptitle(title)
