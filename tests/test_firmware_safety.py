@@ -56,7 +56,10 @@ def test_a_line_that_lost_bytes_never_runs():
     sent (a damaged ``b80.125`` must never become 8.000)."""
     rng = np.random.default_rng(12)
     overflows = oks = 0
-    with Simulator(plant="hold") as simulator, serial.Serial(simulator.port, 57600, timeout=0.05) as port:
+    with (
+        Simulator(plant="hold") as simulator,
+        serial.Serial(simulator.port, 57600, timeout=0.05) as port,
+    ):
         port.write(b";")
         _read_until(port, r"ok\r\n$")
         sent = {j: {0.0} for j in range(1, 7)}
@@ -83,8 +86,11 @@ def test_a_line_that_lost_bytes_never_runs():
             port.write(b"?;")
             status = protocol.parse_status(_read_until(port, r">\r\nok\r\n$").split("\r\n")[-3])
             for j in range(6):
-                assert round(status.targets[j], 3) in {round(v, 3) for v in sent[j + 1]}, \
-                    (burst, j + 1, status.targets[j])
+                assert round(status.targets[j], 3) in {round(v, 3) for v in sent[j + 1]}, (
+                    burst,
+                    j + 1,
+                    status.targets[j],
+                )
     assert overflows > 0 and oks > 0  # the bursts did overflow the buffer, and intact lines ran
 
 
@@ -118,7 +124,8 @@ def test_no_joint_leaves_its_limits(seed):
     replies = run.output.splitlines()
     commands = [line for line in script if line != WAIT]
     assert len(replies) == len(commands)
-    for command, reply in zip(commands, replies):  # only a ramp too fast into a limit is refused
+    # only a ramp too fast into a limit is refused
+    for command, reply in zip(commands, replies, strict=True):
         assert reply == "ok" or (command.startswith("G7") and reply.endswith(" at speed)")), reply
     assert replies.count("ok") >= len(replies) // 2
     theta = np.degrees(run.trace.theta)
@@ -137,8 +144,9 @@ def test_nothing_moves_without_a_command_at_power_up(seed):
     pose = rng.uniform(LOWER + 1, UPPER - 1)
     outside = int(rng.integers(0, 6))
     pose[outside] = UPPER[outside] + rng.uniform(5, 80) if seed % 2 else -rng.uniform(5, 80)
-    run = run_script([WAIT, "?;\n"] + [WAIT] * 10 + ["G4 a1 b1;\n", "?;\n"], pose=pose, quiet_ms=50,
-                     trace=True)
+    run = run_script(
+        [WAIT, "?;\n"] + [WAIT] * 10 + ["G4 a1 b1;\n", "?;\n"], pose=pose, quiet_ms=50, trace=True
+    )
     lines = run.output.splitlines()
     status = protocol.parse_status(lines[0])
     assert status.state == "fault" and status.fault_kinds[outside] == 4
@@ -157,8 +165,11 @@ def test_nothing_moves_without_a_command_at_power_up(seed):
 @pytest.mark.parametrize("seed", range(3))
 def test_a_full_queue_answers_at_once_and_status_always_answers(seed):
     rng = np.random.default_rng(300 + seed)
-    segments = [protocol.segment_command(rng.uniform(LOWER, UPPER), float(rng.uniform(20, 60)),
-                                         more=True) + "\n" for _ in range(9)]
+    segments = [
+        protocol.segment_command(rng.uniform(LOWER, UPPER), float(rng.uniform(20, 60)), more=True)
+        + "\n"
+        for _ in range(9)
+    ]
     run = run_script(segments + ["?;\n"], quiet_ms=50)
     lines = run.output.splitlines()
     assert lines[:8] == ["ok"] * 8
@@ -177,6 +188,7 @@ def test_the_tick_never_overruns_under_hostile_traffic():
     assert tick["spin_min"] > 0
     assert tick["duration_max"] <= 200.0, tick
     for run in runs:
-        status = protocol.parse_status([line for line in run.output.splitlines()
-                                        if line.startswith("<")][-1])
+        status = protocol.parse_status(
+            [line for line in run.output.splitlines() if line.startswith("<")][-1]
+        )
         assert not status.flags & 4  # the firmware's own overrun flag

@@ -14,9 +14,22 @@ from . import protocol
 
 LIMITS_DEG = (np.zeros(protocol.JOINTS), np.array([90.0, 45.0, 45.0, 90.0, 90.0, 90.0]))
 _REALTIME = (protocol.STOP, protocol.RESUME, protocol.RESET)
-_MALFORMED = ("G1 a1e3 b0 c0;", "G1 15;", "G8;", "G5 a1;", "G1 a1 a2 c3;", "G1 a1 b2;",
-              "G4 a7 b1;", "G4 a1.5 b2;", "G0" + " " * 120 + ";", "G0\n", "?x;", "G999;",
-              "G1 a99999999999 b0 c0;", "G7 a1 b1 c1 d1 e1 f1 g0.1;")
+_MALFORMED = (
+    "G1 a1e3 b0 c0;",
+    "G1 15;",
+    "G8;",
+    "G5 a1;",
+    "G1 a1 a2 c3;",
+    "G1 a1 b2;",
+    "G4 a7 b1;",
+    "G4 a1.5 b2;",
+    "G0" + " " * 120 + ";",
+    "G0\n",
+    "?x;",
+    "G999;",
+    "G1 a99999999999 b0 c0;",
+    "G7 a1 b1 c1 d1 e1 f1 g0.1;",
+)
 
 
 def _angles(rng: np.random.Generator, spill: float) -> np.ndarray:
@@ -41,11 +54,13 @@ def _command(rng: np.random.Generator) -> str:
     if kind == 5:
         return protocol.show_offsets_command()
     if kind == 6:
-        return protocol.write_offset_command(int(rng.integers(1, protocol.JOINTS + 1)),
-                                             float(rng.uniform(-2, 2)))
+        return protocol.write_offset_command(
+            int(rng.integers(1, protocol.JOINTS + 1)), float(rng.uniform(-2, 2))
+        )
     if kind == 7:
-        return protocol.segment_command(_angles(rng, spill), float(rng.uniform(0.005, 0.5)),
-                                        more=bool(rng.random() < 0.5))
+        return protocol.segment_command(
+            _angles(rng, spill), float(rng.uniform(0.005, 0.5)), more=bool(rng.random() < 0.5)
+        )
     return protocol.STATUS_QUERY
 
 
@@ -82,16 +97,27 @@ TICK_SEEDS = tuple(range(400, 406))
 TICK_CHUNKS = 120
 
 
-def tick_under_hostile_traffic(seeds: tuple[int, ...] = TICK_SEEDS, count: int = TICK_CHUNKS,
-                               controller: str = "redesign") -> tuple[dict[str, float], list]:
+def tick_under_hostile_traffic(
+    seeds: tuple[int, ...] = TICK_SEEDS, count: int = TICK_CHUNKS, controller: str = "redesign"
+) -> tuple[dict[str, float], list]:
     """The control tick over one deterministic harness run per seed of :func:`hostile_script`
+    (``count`` chunks each) on the firmware built with ``controller``'s gains: the worst of
+    every figure of :func:`mbotlib.controller.sim.tick_us` (the least period and margin, the
+    greatest period and durations, the mean of the means), and the runs."""The control tick over one deterministic harness run per seed of :func:`hostile_script`
     (``count`` chunks each) on the firmware built with ``controller``'s gains: the worst of every figure of :func:`mbotlib.controller.sim.tick_us`
     (the least period and margin, the greatest period and durations, the mean of the means),
     and the runs."""
     from .sim import run_script
 
-    runs = [run_script(hostile_script(np.random.default_rng(seed), count), quiet_ms=5,
-                       timeout=120, controller=controller) for seed in seeds]
+    runs = [
+        run_script(
+            hostile_script(np.random.default_rng(seed), count),
+            quiet_ms=5,
+            timeout=120,
+            controller=controller,
+        )
+        for seed in seeds
+    ]
     figures = [run.tick_us() for run in runs]
     combined = {}
     for key in figures[0]:
