@@ -103,10 +103,7 @@ def tick_under_hostile_traffic(
     """The control tick over one deterministic harness run per seed of :func:`hostile_script`
     (``count`` chunks each) on the firmware built with ``controller``'s gains: the worst of
     every figure of :func:`mbotlib.controller.sim.tick_us` (the least period and margin, the
-    greatest period and durations, the mean of the means), and the runs."""The control tick over one deterministic harness run per seed of :func:`hostile_script`
-    (``count`` chunks each) on the firmware built with ``controller``'s gains: the worst of every figure of :func:`mbotlib.controller.sim.tick_us`
-    (the least period and margin, the greatest period and durations, the mean of the means),
-    and the runs."""
+    greatest period and durations, the mean of the means), and the runs."""
     from .sim import run_script
 
     runs = [
