@@ -48,7 +48,7 @@ def test_an_installed_mbotlib_runs_fkine_outside_a_clone(wheel: Path, tmp_path: 
                     "--target", str(site), str(wheel)], check=True, cwd=tmp_path)
     script = ("import mbotlib, mbotlib.data as d; from mbotlib import kinematics; "
               "import numpy as np; T = kinematics.fkine([0] * 6); "
-              "print(mbotlib.__file__); print(d.DATA_DIR); print(np.isfinite(T).all())")
+              "print(mbotlib.__file__); print(d.data_dir()); print(np.isfinite(T).all())")
     # The installed copy comes first on the path, before the environment's (editable) one.
     env = {**os.environ, "PYTHONPATH": str(site)}
     result = subprocess.run([sys.executable, "-c", script], cwd=tmp_path, env=env,

@@ -6,15 +6,21 @@ cell's ``mystnb.figure`` metadata), not in the image.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable
 from fractions import Fraction
 
+import control as ct
 import matplotlib as mpl
+import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown
+from matplotlib.axes import Axes
 
+from ..control import LoopRequirements
 from ..data import load_equations, load_table
 from ..runtime import tune_allocator
+from .tables import markdown_table
 
 #: Colours used consistently across the book: thesis values, ours, measured, simulated.
 COLORS = {"thesis": "#1f77b4", "ours": "#d62728", "measured": "#2ca02c", "simulated": "#9467bd",
@@ -82,24 +88,22 @@ def thesis_table(name: str, *, transpose: bool = False, continued: bool = False)
     number = table.source.split(",")[0]
     columns = table.columns
 
-    def cell(value: object) -> str:
+    def cell(value: str | float) -> str:
         if isinstance(value, str):
             return value
-        return "—" if np.isnan(value) else f"{value:g}"
+        return "—" if math.isnan(value) else f"{value:g}"
 
     rows = [[cell(v) for v in (table[c][i] for c in columns)] for i in range(len(table))]
     if transpose:
         body = [[c] + [row[k] for row in rows] for k, c in enumerate(columns)]
         header = ["", *[str(i + 1) for i in range(len(rows))]]
     else:
-        body, header = rows, columns
+        body, header = rows, list(columns)
     # A MyST table: the book numbers it as the thesis does, and {numref} links to it.
     title = f"{number} (continued): {table.caption}" if continued else f"{number}: {table.caption}"
-    lines = [f"```{{table}} {title}", f":name: {table_label(name)}", "",
-             "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    lines += ["| " + " | ".join(r) + " |" for r in body]
-    lines += ["```", "", f"*Source: {table.source}; file `data/tables/{table.path.name}`.*"]
-    return Markdown("\n".join(lines))
+    return Markdown("\n".join([f"```{{table}} {title}", f":name: {table_label(name)}", "",
+                               markdown_table(header, body), "```", "",
+                               f"*Source: {table.source}; file `data/tables/{table.path.name}`.*"]))
 
 
 def draw_frame(ax, transform: np.ndarray, label: str, *, length: float = 10.0,  # noqa: ANN001
@@ -152,3 +156,34 @@ def shade_s_plane_constraints(ax, *, decay_rate: float | None = None,
     ax.plot([], [], color=COLORS["limit"], alpha=0.4, linewidth=8, label=label)
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
+
+
+def root_locus(sys: ct.TransferFunction, requirements: LoopRequirements, gain: float,
+               xlim: tuple[float, float], ylim: tuple[float, float]) -> Axes:
+    """The root locus of ``sys`` under proportional feedback (Figs 4.8, 4.9, 4.13) with the
+    region that violates the §4.1 ``requirements`` shaded and the closed-loop poles at
+    ``gain`` marked; axes in 1/s."""
+    _, ax = plt.subplots()
+    ct.root_locus_plot(sys, ax=ax, xlim=xlim, ylim=ylim, label="root locus")
+    shade_s_plane_constraints(ax, decay_rate=requirements.decay_rate,
+                              damping_ratio=requirements.damping_ratio,
+                              natural_frequency=requirements.natural_frequency)
+    closed = ct.feedback(gain * sys).poles()
+    ax.plot(closed.real, closed.imag, "s", color=COLORS["ours"],
+            label=f"closed loop, K = {gain:g}")
+    ax.set(xlabel="real axis [1/s]", ylabel="imaginary axis [1/s]")
+    handles = dict(zip(*ax.get_legend_handles_labels()[::-1], strict=True))
+    ax.legend(handles.values(), handles.keys(), loc="upper left")
+    return ax
+
+
+def surface_pair(x_deg: np.ndarray, y_deg: np.ndarray,
+                 surfaces: dict[str, np.ndarray], axis_labels: tuple[str, str],
+                 cmap: str = "viridis") -> None:
+    """Two surfaces side by side over the same joint grid (the loading plots of Figs 2.3–2.5):
+    ``surfaces`` maps each z-axis label (with its unit) to its values on ``(x_deg, y_deg)``."""
+    fig = plt.figure(figsize=(10, 4.2))
+    for k, (label, values) in enumerate(surfaces.items()):
+        ax = fig.add_subplot(1, len(surfaces), k + 1, projection="3d")
+        ax.plot_surface(x_deg, y_deg, values, cmap=cmap, linewidth=0)
+        ax.set(xlabel=axis_labels[0], ylabel=axis_labels[1], zlabel=label)
