@@ -46,6 +46,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from . import report
 from .data import DATA_DIR, DataError
 
 CLAIMS_DIR = DATA_DIR / "claims"
@@ -114,11 +115,35 @@ class Claim:
             out.append(f"a {self.status!r} claim needs a note giving the cause")
         return out
 
+    def resolution(self) -> Any:
+        """What the tolerance resolves, element by element: ``abs + rel * |thesis|``, or where
+        that is zero (an exact or an upper-bound claim) the last printed digit of ``thesis``;
+        ``None`` for a formula or a claim without a thesis number."""
+        if self.kind == "expression" or self.thesis is None:
+            return None
+        thesis = np.asarray(self.thesis, dtype=float)
+        step = self.tolerance.get("abs", 0.0) + self.tolerance.get("rel", 0.0) * np.abs(thesis)
+        printed = np.vectorize(report.printed_step, otypes=[float])(thesis)
+        step = np.where(step > 0, step, printed)
+        return float(step) if step.ndim == 0 else step
+
+    def shown(self, value: Any) -> str:
+        """``value`` (ours) as the ledger prints it: rounded to what :meth:`resolution`
+        justifies, without noise digits or a signed zero (:func:`mbotlib.report.number`)."""
+        step = self.resolution()
+        if value is None or step is None or isinstance(value, str):
+            return brief(value)
+        if np.shape(value) != np.shape(step):
+            return brief(value)
+        return report.number(value, step=step)
+
     def summary(self) -> str:
+        """One line: mark, id, source, quantity, the thesis value as printed and ours at the
+        precision the tolerance justifies, and the status."""
         mark = MARKS.get(self.status, "?")
         unit = "" if self.unit in ("-", "") else f" {self.unit}"
         return (f"{mark} {self.id} [{self.source}] {self.quantity}: thesis {brief(self.thesis)}"
-                f"{unit}, ours {brief(self.ours)}{unit} — {self.status}")
+                f"{unit}, ours {self.shown(self.ours)}{unit} — {self.status}")
 
 
 def brief(value: Any) -> str:
@@ -383,7 +408,8 @@ def markdown_table(claims: list[Claim],
             return "—"
         if c.kind == "expression":
             return "`" + str(v).replace("`", "'") + "`"
-        return brief(v) + ("" if c.unit in ("-", "") else f" {c.unit}")
+        shown = brief(v) if v is c.thesis else c.shown(v)
+        return shown + ("" if c.unit in ("-", "") else f" {c.unit}")
 
     def cells(c: Claim) -> dict[str, str]:
         return {"id": f"`{c.id}`", "source": c.source, "claim": f"`{c.id}` ({c.source})",

@@ -1,0 +1,119 @@
+"""Numbers as the book's checked cells print them: the same text on every x86-64 machine.
+
+nbval compares the printed text of the cells marked ``# NBVAL_CHECK_OUTPUT`` with the committed
+outputs, so that text must not depend on floating-point noise (the SIMD kernels numpy
+dispatches, the code path OpenBLAS takes, the number of threads).  Every number such a cell
+prints goes through :func:`number` (a value at a stated precision, or at the precision a
+claim's tolerance justifies) or :func:`bound` (a residual or an identity check, shown as the
+bound it satisfies).  Both print a rounded zero as ``0`` without a sign, whatever the sign of
+the residue it came from.
+
+    >>> number(-3e-17, ".4f")
+    '0.0000'
+    >>> number([1.23456, -2e-9], ".3f")
+    '[1.235, 0.000]'
+    >>> bound(2.6e-14, 1e-12)
+    '< 1e-12'
+    >>> number(0.000123928, step=1e-5)
+    '0.000124'
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from typing import Any
+
+import numpy as np
+
+#: The mantissa of a formatted number (sign, digits and point; no exponent, no padding).
+_MANTISSA = re.compile(r"[-+]?[\d.]+")
+#: Numbers from 1e-4 up to 1e6 are printed in fixed point, others in scientific notation.
+FIXED_RANGE = (1e-4, 1e6)
+
+
+def _is_zero_text(text: str) -> bool:
+    match = _MANTISSA.search(text)
+    return match is not None and not any(c in "123456789" for c in match.group())
+
+
+def _one(value: Any, spec: str) -> str:
+    if isinstance(value, (bool, np.bool_)):
+        return str(bool(value))
+    if spec.endswith("d"):
+        return format(int(value), spec)
+    text = format(float(value), spec)
+    # A residue that rounds to zero prints without its sign: -0.0000 -> 0.0000.
+    return format(0.0, spec) if _is_zero_text(text) else text
+
+
+def last_decade(step: float) -> int:
+    """The decade of the last digit shown for a value known to ``step``: one decade below the
+    leading digit of ``step`` (a tolerance of 0.05 shows hundredths: ``k = -3``)."""
+    return math.floor(math.log10(step)) - 1
+
+
+def _justified(x: float, step: float) -> str:
+    """``x`` rounded to the decade :func:`last_decade` gives for ``step``, trailing zeros
+    dropped; a nonzero value below that decade prints as the bound it satisfies."""
+    k = last_decade(step)
+    if x == 0:
+        return "0"
+    if abs(x) < 0.5 * 10.0**k:
+        return f"< 1e{k}" if x > 0 else f"> -1e{k}"
+    magnitude = abs(x)
+    if FIXED_RANGE[0] <= magnitude < FIXED_RANGE[1]:
+        if k >= 0:
+            return str(int(round(x, -k)))
+        text = format(x, f".{-k}f")
+        return text.rstrip("0").rstrip(".") if "." in text else text
+    digits = max(math.floor(math.log10(magnitude)) - k + 1, 1)
+    mantissa, exponent = format(x, f".{digits - 1}e").split("e")
+    if "." in mantissa:
+        mantissa = mantissa.rstrip("0").rstrip(".")
+    return f"{mantissa}e{exponent}"
+
+
+def number(value: Any, spec: str = ".6g", *, step: Any = None) -> str:
+    """``value`` (a number, or an array of them) as text.
+
+    ``spec`` is a format specification (``".4f"``, ``"8.3e"``, ``"+.6f"``, ``".2%"``), applied
+    to each element; ``step`` instead rounds each element to what a resolution of ``step``
+    justifies (a claim's tolerance, :meth:`mbotlib.claims.Claim.resolution`; a scalar or one
+    per element).  Arrays print as ``[a, b, c]``, a matrix one row per line.
+    """
+    array = np.asarray(value)
+    if step is None:
+        def element(x: Any, _: Any) -> str:
+            return _one(x, spec)
+    else:
+        def element(x: Any, s: Any) -> str:
+            if s is None or not float(s) > 0:
+                raise ValueError(f"step must be positive, not {s!r}")
+            return _justified(float(x), float(s))
+    steps = np.broadcast_to(np.asarray(step, dtype=object), array.shape)
+    if array.ndim == 0:
+        return element(array.item(), steps.item())
+    if array.ndim == 1:
+        return "[" + ", ".join(element(x, s) for x, s in zip(array.tolist(), steps.tolist(),
+                                                               strict=True)) + "]"
+    return "[" + ",\n ".join(number(row, spec, step=None if step is None else s)
+                             for row, s in zip(array, steps, strict=True)) + "]"
+
+
+def bound(value: Any, limit: float, spec: str = ".3g") -> str:
+    """A residual or an identity check: ``"< limit"`` when the largest ``|value|`` is below
+    ``limit`` (the text is then the same on every machine), otherwise that largest ``|value|``
+    formatted with ``spec`` (the check failed: the number itself is the finding)."""
+    if not limit > 0:
+        raise ValueError(f"limit must be positive, not {limit!r}")
+    worst = float(np.max(np.abs(np.asarray(value, dtype=float))))
+    return f"< {limit:g}" if worst < limit else number(worst, spec)
+
+
+def printed_step(value: float) -> float:
+    """The unit of the last digit of ``value`` as the thesis prints it (``0.00018`` -> 1e-5,
+    ``800`` -> 1, ``2.5e-08`` -> 1e-09): the resolution of a claim without a tolerance."""
+    mantissa, _, exponent = f"{float(value):.12g}".partition("e")
+    decimals = len(mantissa.partition(".")[2])
+    return 10.0 ** (int(exponent or 0) - decimals)
