@@ -22,13 +22,29 @@ book: venv
 	MPLBACKEND=module://matplotlib_inline.backend_inline $(VENV)/bin/jupyter-book build . -W --keep-going
 	@echo "HTML written to _build/html/index.html"
 
-# Unit tests, every notebook under nbval, then the built book in headless Chromium.
-test: venv
-	$(MAKE) -C firmware test
-	$(PY) -m pytest -n 2 tests
-	$(PY) -m pytest -n 2 --dist loadfile --nbval-lax --nbval-current-env -p no:randomly notebooks
-	$(MAKE) --no-print-directory book
-	$(PY) -m pytest tests/browser
+# Every step of the CI, in order; each prints its name and time, and a failure names the step
+# and the command that reruns it (tools/step.sh).  The notebooks run under nbval twice: as
+# they are, then on numpy's baseline kernels and OpenBLAS's generic one (tools/portability.py):
+# the checked outputs must be the same on any x86-64 machine.
+NBVAL := $(PY) -m pytest -n 2 --dist loadfile --nbval-lax --nbval-current-env -p no:randomly
+STEP := @tools/step.sh
+TEST_START := $(shell date +%s)
+
+test:
+	$(STEP) 1/8 "Debian packages" "make debs" $(MAKE) --no-print-directory debs
+	$(STEP) 2/8 "virtual environment ($(VENV) from requirements.txt)" "make venv" \
+	    $(MAKE) --no-print-directory venv
+	$(STEP) 3/8 "firmware: host tests, fuzzer, simulator harness" "make -C firmware test" \
+	    $(MAKE) -C firmware test
+	$(STEP) 4/8 "unit tests" "$(PY) -m pytest -n 2 tests" $(PY) -m pytest -n 2 tests
+	$(STEP) 5/8 "notebooks under nbval" "$(NBVAL) notebooks" $(NBVAL) notebooks
+	$(STEP) 6/8 "portability: notebooks again, SIMD dispatch off, generic OpenBLAS kernel" \
+	    "$(PY) tools/portability.py" $(PY) tools/portability.py
+	$(STEP) 7/8 "book: execute the notebooks, build the HTML" "make book" \
+	    $(MAKE) --no-print-directory book
+	$(STEP) 8/8 "browser: every page in headless Chromium" "$(PY) -m pytest tests/browser" \
+	    $(PY) -m pytest tests/browser
+	@echo "make test: all 8 steps passed in $$(( $$(date +%s) - $(TEST_START) )) s"
 
 venv: debs $(STAMP)
 
@@ -46,7 +62,7 @@ debs:
 $(STAMP): requirements.txt pyproject.toml
 	python3 -m venv $(VENV)
 	$(VENV)/bin/pip install -q --upgrade pip
-	$(VENV)/bin/pip install -q -r requirements.txt
+	$(VENV)/bin/pip install --progress-bar off -r requirements.txt
 	$(VENV)/bin/pip install -q --no-deps --no-build-isolation -e .
 	touch $@
 

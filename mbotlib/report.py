@@ -30,6 +30,8 @@ import numpy as np
 _MANTISSA = re.compile(r"[-+]?[\d.]+")
 #: Numbers from 1e-4 up to 1e6 are printed in fixed point, others in scientific notation.
 FIXED_RANGE = (1e-4, 1e6)
+#: No value is shown to more significant digits than this, whatever its tolerance.
+MAX_DIGITS = 6
 
 
 def _is_zero_text(text: str) -> bool:
@@ -54,14 +56,16 @@ def last_decade(step: float) -> int:
 
 
 def _justified(x: float, step: float) -> str:
-    """``x`` rounded to the decade :func:`last_decade` gives for ``step``, trailing zeros
-    dropped; a nonzero value below that decade prints as the bound it satisfies."""
+    """``x`` rounded to the decade :func:`last_decade` gives for ``step`` (at most
+    :data:`MAX_DIGITS` significant digits), trailing zeros dropped; a nonzero value below that
+    decade prints as the bound it satisfies."""
     k = last_decade(step)
     if x == 0:
         return "0"
     if abs(x) < 0.5 * 10.0**k:
         return f"< 1e{k}" if x > 0 else f"> -1e{k}"
     magnitude = abs(x)
+    k = max(k, math.floor(math.log10(magnitude)) - (MAX_DIGITS - 1))
     if FIXED_RANGE[0] <= magnitude < FIXED_RANGE[1]:
         if k >= 0:
             return str(int(round(x, -k)))

@@ -7,7 +7,8 @@ flags what would differ on another machine or another run: a signed zero (``-0.0
 digits), floating-point residue printed as a value (a nonzero number below 1e-12, or a zero in
 scientific notation where a bound belongs), hash-ordered sets, timings, memory addresses,
 absolute paths, host ports and process ids, dates and times of day; and any output that nbval
-would compare but should not hold (an error, stderr, an output of a cell that is not checked).
+would compare but should not hold (an error, stderr, an output of a cell that is not checked,
+a stream split into several outputs).
 ``mbotlib.report`` prints numbers so that these pass.
 """
 
@@ -171,6 +172,22 @@ def test_committed_outputs_are_portable(notebook: Path, ledger: dict[str, claims
             found.append(f"{where}: {kind} output: {text.strip()[:200]!r}")
         found += [f"{where}: {p}" for p in problems(text, ledger)]
     assert not found, f"{notebook.relative_to(ROOT)}:\n  " + "\n  ".join(found)
+
+
+@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=lambda p: p.name)
+def test_streams_are_coalesced(notebook: Path) -> None:
+    """One output per stream run: how the kernel split a cell's stdout into messages depends on
+    its flush timer, so split streams differ from run to run (``tools/notebook.py`` merges)."""
+    split = []
+    number = 0
+    for cell in nbformat.read(notebook, as_version=4).cells:
+        if cell.cell_type != "code":
+            continue
+        number += 1
+        pairs = zip(cell.outputs, cell.outputs[1:], strict=False)
+        if any(a.output_type == b.output_type == "stream" and a.name == b.name for a, b in pairs):
+            split.append(number)
+    assert not split, f"{notebook.name}: code cells {split} hold a stream split in several outputs"
 
 
 PLANTED = {

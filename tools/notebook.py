@@ -75,6 +75,20 @@ def to_script(nb: Path, dest: Path) -> None:
     Path(dest).write_text("\n\n".join(parts) + "\n", encoding="utf-8")
 
 
+def coalesce_streams(outputs: list) -> list:
+    """Consecutive outputs of the same stream as one: the kernel splits a cell's stdout into
+    as many messages as its flush timer fired, which varies from run to run."""
+    merged: list = []
+    for output in outputs:
+        previous = merged[-1] if merged else None
+        if (output.output_type == "stream" and previous is not None
+                and previous.output_type == "stream" and previous.name == output.name):
+            previous.text += output.text
+        else:
+            merged.append(output)
+    return merged
+
+
 def execute(nb: Path) -> None:
     notebook = nbformat.read(nb, as_version=4)
     os.environ.setdefault("MPLBACKEND", "Agg")
@@ -90,6 +104,7 @@ def execute(nb: Path) -> None:
         cell.execution_count = count
         if CHECK_MARK not in cell.source:
             cell.outputs = []
+        cell.outputs = coalesce_streams(cell.outputs)
         for output in cell.outputs:
             if "execution_count" in output:
                 output["execution_count"] = count

@@ -1,0 +1,92 @@
+#!/usr/bin/env python3
+"""Re-run the notebooks under nbval on other floating-point code paths.
+
+    tools/portability.py [extra pytest arguments]     # `make test` runs it after the nbval pass
+
+The checked outputs (``# NBVAL_CHECK_OUTPUT``) must print the same on every x86-64 machine. This
+runs them once more with numpy's SIMD dispatch off (``NPY_DISABLE_CPU_FEATURES`` set to every
+dispatchable feature numpy finds on this machine, so every ufunc runs its baseline kernel),
+OpenBLAS on its generic kernel (``OPENBLAS_CORETYPE=Prescott``) and another number of BLAS
+threads than the first pass (``OPENBLAS_NUM_THREADS``); nbval then compares against the same
+committed outputs.  Before the run, a child process under that environment confirms that numpy
+and OpenBLAS took it up.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+OPENBLAS_CORETYPE = "Prescott"
+
+#: Run in a child under the portability environment: what numpy and OpenBLAS use there.
+_PROBE = r"""
+import ctypes, json
+import numpy as np
+try:
+    from numpy._core import _multiarray_umath as umath
+except ImportError:  # numpy < 2
+    from numpy.core import _multiarray_umath as umath
+on = [f for f in umath.__cpu_dispatch__ if umath.__cpu_features__.get(f)]
+core = threads = None
+for line in open("/proc/self/maps"):
+    if "openblas" in line:
+        lib = ctypes.CDLL(line.split()[-1])
+        for prefix in ("scipy_openblas_", "openblas_"):
+            for suffix in ("64_", ""):
+                name = f"{prefix}get_corename{suffix}"
+                if hasattr(lib, name):
+                    getter = getattr(lib, name)
+                    getter.restype = ctypes.c_char_p
+                    core = getter().decode()
+                    threads = getattr(lib, f"{prefix}get_num_threads{suffix}")()
+                    break
+            if core:
+                break
+        break
+print(json.dumps({"dispatch_on": on, "openblas_core": core, "openblas_threads": threads}))
+"""
+
+
+def dispatchable_features() -> list[str]:
+    """The features numpy can dispatch to (beyond its build baseline) that this CPU has."""
+    try:
+        from numpy._core import _multiarray_umath as umath
+    except ImportError:  # numpy < 2
+        from numpy.core import _multiarray_umath as umath
+    return [f for f in umath.__cpu_dispatch__ if umath.__cpu_features__.get(f)]
+
+
+def environment() -> dict[str, str]:
+    """The environment of the second pass."""
+    default_threads = int(os.environ.get("OPENBLAS_NUM_THREADS", os.cpu_count() or 1))
+    return {"NPY_DISABLE_CPU_FEATURES": " ".join(dispatchable_features()),
+            "OPENBLAS_CORETYPE": OPENBLAS_CORETYPE,
+            "OPENBLAS_NUM_THREADS": "1" if default_threads > 1 else "2"}
+
+
+def main(argv: list[str]) -> int:
+    changes = environment()
+    env = {**os.environ, **changes}
+    probe = json.loads(subprocess.run([sys.executable, "-c", _PROBE], env=env, check=True,
+                                      capture_output=True, text=True).stdout)
+    print("portability: " + ", ".join(f"{k}={v!r}" for k, v in changes.items()))
+    print(f"portability: numpy dispatches to {probe['dispatch_on'] or 'its baseline only'}; "
+          f"OpenBLAS core {probe['openblas_core']}, {probe['openblas_threads']} thread(s)")
+    if probe["dispatch_on"]:
+        print("portability: numpy did not take NPY_DISABLE_CPU_FEATURES", file=sys.stderr)
+        return 1
+    if str(probe["openblas_threads"]) != changes["OPENBLAS_NUM_THREADS"]:
+        print("portability: OpenBLAS did not take OPENBLAS_NUM_THREADS", file=sys.stderr)
+        return 1
+    command = [sys.executable, "-m", "pytest", "-n", "2", "--dist", "loadfile", "--nbval-lax",
+               "--nbval-current-env", "-p", "no:randomly", *(argv or ["notebooks"])]
+    return subprocess.run(command, env=env, cwd=ROOT).returncode
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
