@@ -25,7 +25,8 @@ from mbotlib import claims
 from mbotlib.report import last_decade
 
 ROOT = Path(__file__).resolve().parents[1]
-NOTEBOOKS = [*sorted((ROOT / "notebooks").glob("*.ipynb")), ROOT / "book" / "reproduction_report.ipynb"]
+NOTEBOOKS = [*sorted((ROOT / "notebooks").glob("*.ipynb")),
+             ROOT / "book" / "reproduction_report.ipynb"]
 CHECK_MARK = "# NBVAL_CHECK_OUTPUT"
 #: The MIME types nbval compares (it skips images, and so does this test).
 TEXT_TYPES = ("text/plain", "text/markdown", "text/html", "text/latex")

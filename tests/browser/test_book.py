@@ -8,6 +8,13 @@ its ``#fragment``; every image has loaded; MathJax has typeset every formula and
 each 3-D scene (``viz.show_in_book``) a meshcat viewer with its canvas.  A screenshot of each
 page goes to ``_build/screenshots/``.
 
+Built for a loaded, shared 2-core CI machine: the pages are served by a threaded HTTP server in
+its own process (it never waits for this one); external requests are refused by the browser's
+network stack (a dead proxy for every host but localhost), not intercepted one by one; each
+page waits on its own signals (the document loaded, every image decoded, MathJax's typesetting
+done, each 3-D viewer's first frame drawn), never on fixed sleeps, within a budget of
+``PAGE_BUDGET_S`` seconds per page.
+
 Run after ``make book`` (``make test`` does both): ``pytest tests/browser``.
 """
 
@@ -15,9 +22,10 @@ from __future__ import annotations
 
 import functools
 import re
-import threading
+import subprocess
+import sys
+import time
 from collections.abc import Iterator
-from http.server import SimpleHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
 from urllib.parse import unquote, urlsplit
 
@@ -28,8 +36,8 @@ from playwright.sync_api import (
     ConsoleMessage,
     Error,
     Page,
+    Request,
     Response,
-    Route,
     sync_playwright,
 )
 from sphinx_external_toc.parsing import parse_toc_yaml
@@ -39,11 +47,17 @@ HTML = ROOT / "_build" / "html"
 SCREENSHOTS = ROOT / "_build" / "screenshots"
 CHROMIUM = "/usr/bin/chromium"
 # --user-data-dir is given by launch_persistent_context (a fresh directory per session).
+# Every host but the loopback goes through a proxy that is not there: nothing leaves localhost
+# (the loopback bypasses a proxy unless "<-loopback>" is given).
 FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
-         "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+         "--disable-background-networking", "--disable-component-update", "--disable-sync",
+         "--proxy-server=http://127.0.0.1:9", "--disable-renderer-backgrounding",
+         "--disable-background-timer-throttling", "--disable-backgrounding-occluded-windows"]
 #: The tallest screenshot, in CSS pixels: a long notebook is cut there.
 SCREENSHOT_HEIGHT = 10000
-TIMEOUT_MS = 60_000  # generous: a loaded 2-core CI machine renders the 3-D pages slowly
+#: Each page has this long, from opening it to its screenshot: generous, because a loaded 2-core
+#: CI runner draws the 3-D scenes in software (an idle machine needs about 3 s for most pages).
+PAGE_BUDGET_S = 180
 
 #: Every page of the toc, and the two that Sphinx adds.
 PAGES = [*parse_toc_yaml(ROOT / "_toc.yml"), "genindex", "search"]
@@ -54,11 +68,8 @@ _COLLECT = """async () => {
   const urls = (selector, attr) =>
     [...document.querySelectorAll(selector)].map(e => e[attr]).filter(u => u);
   const maths = [...document.querySelectorAll('.math')];
-  let mathjax = null;
-  if (maths.length) {
-    mathjax = window.MathJax && window.MathJax.startup ? 'loaded' : 'missing';
-    if (mathjax === 'loaded') await window.MathJax.startup.promise;
-  }
+  const mathjax = !maths.length ? null
+    : (window.MathJax && window.MathJax.startup ? 'loaded' : 'missing');
   const prose = (document.querySelector('main') || document.body).cloneNode(true);
   prose.querySelectorAll('pre, code, script, style, mjx-container, .highlight')
        .forEach(e => e.remove());
@@ -77,6 +88,26 @@ _COLLECT = """async () => {
       scenes: c.querySelectorAll('.cell_output iframe.mbot-meshcat').length})),
   };
 }"""
+
+
+# The page's own signals that it is drawn: ``window.mbotReady`` turns true once every image has
+# loaded and decoded and, on a page with math, MathJax has finished its typesetting.
+_READY = """() => {
+  window.mbotReady = false;
+  (async () => {
+    await Promise.all([...document.images].map(img => {
+      img.loading = 'eager';
+      return img.decode().catch(() => null);
+    }));
+    if (document.querySelector('.math') && window.MathJax && window.MathJax.startup) {
+      await window.MathJax.startup.promise;
+    }
+    window.mbotReady = true;
+  })();
+}"""
+#: In a meshcat frame: the viewer exists and three.js has rendered at least one frame.
+_SCENE_DRAWN = ("() => window.viewer !== undefined && document.querySelector('canvas') !== null"
+                " && window.viewer.renderer.info.render.frame > 0")
 
 
 def _source(docname: str) -> Path | None:
@@ -134,23 +165,32 @@ def link_problems(links: list[str], resources: list[str], origin: str) -> list[s
     return out
 
 
+#: The server process: a threaded HTTP server on a free port of 127.0.0.1, which prints it.
+_SERVER = """
+import functools, http.server, sys
+class Quiet(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args):
+        pass
+server = http.server.ThreadingHTTPServer(
+    ("127.0.0.1", 0), functools.partial(Quiet, directory=sys.argv[1]))
+print(server.server_address[1], flush=True)
+server.serve_forever()
+"""
+
+
 @pytest.fixture(scope="session")
 def origin() -> Iterator[str]:
-    """``_build/html`` served on 127.0.0.1."""
+    """``_build/html`` served on 127.0.0.1 by a threaded server in a process of its own."""
     if not (HTML / "index.html").is_file():
         pytest.fail(f"{HTML} has no built book: run `make book` first")
-
-    class Quiet(SimpleHTTPRequestHandler):
-        def log_message(self, *args: object) -> None:
-            pass
-
-    server = ThreadingHTTPServer(("127.0.0.1", 0),
-                                 functools.partial(Quiet, directory=str(HTML)))
-    thread = threading.Thread(target=server.serve_forever, daemon=True)
-    thread.start()
-    yield f"http://127.0.0.1:{server.server_address[1]}"
-    server.shutdown()
-    server.server_close()
+    server = subprocess.Popen([sys.executable, "-c", _SERVER, str(HTML)],
+                              stdout=subprocess.PIPE, text=True)
+    try:
+        port = int(server.stdout.readline())
+        yield f"http://127.0.0.1:{port}"
+    finally:
+        server.terminate()
+        server.wait(timeout=10)
 
 
 @pytest.fixture(scope="session")
@@ -163,7 +203,7 @@ def browser(tmp_path_factory: pytest.TempPathFactory) -> Iterator[BrowserContext
         context = p.chromium.launch_persistent_context(
             str(tmp_path_factory.mktemp("chromium-profile")), executable_path=CHROMIUM,
             headless=True, args=FLAGS, viewport={"width": 1280, "height": 900})
-        context.set_default_timeout(TIMEOUT_MS)
+        context.set_default_timeout(PAGE_BUDGET_S * 1000)
         yield context
         context.close()
 
@@ -184,16 +224,12 @@ def test_no_page_references_an_external_resource() -> None:
 
 
 def watch(page: Page, origin: str, problems: list[str]) -> None:
-    """Report into ``problems`` every console error, uncaught exception, failed or refused
-    request, and block every request that leaves ``origin``."""
+    """Report into ``problems`` every console error, uncaught exception, failed request and
+    every request that leaves ``origin`` (the browser refuses those: see ``FLAGS``)."""
 
-    def route(request: Route) -> None:
-        url = request.request.url
-        if url.startswith((origin + "/", "data:")):
-            request.continue_()
-        else:
-            problems.append(f"external request {url}")
-            request.abort()
+    def request(sent: Request) -> None:
+        if not sent.url.startswith((origin + "/", "data:", "about:", "blob:")):
+            problems.append(f"external request {sent.url}")
 
     def console(message: ConsoleMessage) -> None:
         if message.type == "error":
@@ -203,12 +239,13 @@ def watch(page: Page, origin: str, problems: list[str]) -> None:
         if reply.status >= 400:
             problems.append(f"{reply.status}: {reply.url}")
 
-    page.route("**/*", route)
+    page.on("request", request)
     page.on("console", console)
     page.on("response", response)
     page.on("pageerror", lambda error: problems.append(f"uncaught: {error}"))
-    page.on("requestfailed", lambda request: problems.append(
-        f"failed: {request.url} {request.failure}"))
+    page.on("requestfailed", lambda failed: problems.append(
+        f"failed: {failed.url} {failed.failure}")
+        if failed.url.startswith(origin + "/") else None)
 
 
 def content_problems(docname: str, found: dict, origin: str) -> list[str]:
@@ -231,25 +268,43 @@ def content_problems(docname: str, found: dict, origin: str) -> list[str]:
     return out
 
 
+class Budget:
+    """What is left of a page's time budget, in milliseconds for Playwright."""
+
+    def __init__(self, seconds: float) -> None:
+        self.seconds = seconds
+        self.deadline = time.monotonic() + seconds
+
+    def ms(self) -> float:
+        left = self.deadline - time.monotonic()
+        if left <= 0:
+            raise AssertionError(f"over the budget of {self.seconds} s per page")
+        return left * 1000
+
+
 @pytest.mark.parametrize("docname", PAGES)
 def test_page(docname: str, origin: str, browser: BrowserContext) -> None:
     assert (HTML / f"{docname}.html").is_file(), f"{docname} is in _toc.yml but not built"
     problems: list[str] = []
+    budget = Budget(PAGE_BUDGET_S)
     page = browser.new_page()
     watch(page, origin, problems)
     try:
-        page.goto(f"{origin}/{docname}.html", wait_until="load")
+        page.goto(f"{origin}/{docname}.html", wait_until="load", timeout=budget.ms())
+        page.evaluate(_READY)
+        page.wait_for_function("() => window.mbotReady === true", timeout=budget.ms())
         for frame in page.locator("iframe.mbot-meshcat").element_handles():
             try:
-                frame.content_frame().wait_for_function(
-                    "() => window.viewer !== undefined && document.querySelector('canvas')")
+                frame.scroll_into_view_if_needed(timeout=budget.ms())
+                frame.content_frame().wait_for_function(_SCENE_DRAWN, timeout=budget.ms())
             except Error as error:
-                problems.append(f"meshcat viewer without canvas: {error.message.splitlines()[0]}")
+                problems.append(f"meshcat viewer without a drawn canvas: "
+                                f"{error.message.splitlines()[0]}")
         found = page.evaluate(_COLLECT)
-        page.wait_for_load_state("networkidle")
         height = min(page.evaluate("document.documentElement.scrollHeight"), SCREENSHOT_HEIGHT)
         page.screenshot(path=SCREENSHOTS / f"{docname.replace('/', '__')}.png", full_page=True,
-                        clip={"x": 0, "y": 0, "width": 1280, "height": height})
+                        clip={"x": 0, "y": 0, "width": 1280, "height": height},
+                        timeout=budget.ms())
     finally:
         page.close()
     problems += content_problems(docname, found, origin)
