@@ -87,14 +87,14 @@ def number(value: Any, spec: str = ".6g", *, step: Any = None) -> str:
     per element).  Arrays print as ``[a, b, c]``, a matrix one row per line.
     """
     array = np.asarray(value)
-    if step is None:
-        def element(x: Any, _: Any) -> str:
+
+    def element(x: Any, s: Any) -> str:
+        if step is None:
             return _one(x, spec)
-    else:
-        def element(x: Any, s: Any) -> str:
-            if s is None or not float(s) > 0:
-                raise ValueError(f"step must be positive, not {s!r}")
-            return _justified(float(x), float(s))
+        if s is None or not float(s) > 0:
+            raise ValueError(f"step must be positive, not {s!r}")
+        return _justified(float(x), float(s))
+
     steps = np.broadcast_to(np.asarray(step, dtype=object), array.shape)
     if array.ndim == 0:
         return element(array.item(), steps.item())

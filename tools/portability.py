@@ -14,6 +14,7 @@ and OpenBLAS took it up.
 
 from __future__ import annotations
 
+import importlib
 import json
 import os
 import subprocess
@@ -55,9 +56,9 @@ print(json.dumps({"dispatch_on": on, "openblas_core": core, "openblas_threads": 
 def dispatchable_features() -> list[str]:
     """The features numpy can dispatch to (beyond its build baseline) that this CPU has."""
     try:
-        from numpy._core import _multiarray_umath as umath
+        umath = importlib.import_module("numpy._core._multiarray_umath")
     except ImportError:  # numpy < 2
-        from numpy.core import _multiarray_umath as umath
+        umath = importlib.import_module("numpy.core._multiarray_umath")
     return [f for f in umath.__cpu_dispatch__ if umath.__cpu_features__.get(f)]
 
 
