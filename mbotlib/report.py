@@ -51,7 +51,7 @@ def _one(value: Any, spec: str) -> str:
 
 def last_decade(step: float) -> int:
     """The decade of the last digit shown for a value known to ``step``: one decade below the
-    leading digit of ``step`` (a tolerance of 0.05 shows hundredths: ``k = -3``)."""
+    leading digit of ``step`` (a tolerance of 0.05 shows thousandths: ``k = -3``)."""
     return math.floor(math.log10(step)) - 1
 
 

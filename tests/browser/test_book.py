@@ -166,11 +166,19 @@ def link_problems(links: list[str], resources: list[str], origin: str) -> list[s
 
 
 #: The server process: a threaded HTTP server on a free port of 127.0.0.1, which prints it.
+#: The book declares no icon: Chromium's own request for /favicon.ico gets "204 No Content".
 _SERVER = """
-import functools, http.server, sys
+import functools, http.server, os, sys
 class Quiet(http.server.SimpleHTTPRequestHandler):
     def log_message(self, *args):
         pass
+    def do_GET(self):
+        icon = os.path.join(sys.argv[1], "favicon.ico")
+        if self.path == "/favicon.ico" and not os.path.exists(icon):
+            self.send_response(204)
+            self.end_headers()
+        else:
+            super().do_GET()
 server = http.server.ThreadingHTTPServer(
     ("127.0.0.1", 0), functools.partial(Quiet, directory=sys.argv[1]))
 print(server.server_address[1], flush=True)
@@ -233,7 +241,8 @@ def watch(page: Page, origin: str, problems: list[str]) -> None:
 
     def console(message: ConsoleMessage) -> None:
         if message.type == "error":
-            problems.append(f"console: {message.text}")
+            where = message.location.get("url") or "?"
+            problems.append(f"console: {message.text} ({where})")
 
     def response(reply: Response) -> None:
         if reply.status >= 400:
@@ -309,3 +318,26 @@ def test_page(docname: str, origin: str, browser: BrowserContext) -> None:
         page.close()
     problems += content_problems(docname, found, origin)
     assert not problems, f"{docname}:\n  " + "\n  ".join(problems)
+
+
+def test_requests_leaving_localhost_are_refused_and_reported(origin: str,
+                                                             browser: BrowserContext) -> None:
+    """The dead proxy of ``FLAGS`` refuses a host name and an IP address alike, and ``watch``
+    reports both."""
+    problems: list[str] = []
+    failed: list[str] = []
+    page = browser.new_page()
+    watch(page, origin, problems)
+    page.on("requestfailed", lambda request: failed.append(request.url))
+    try:
+        page.goto(f"{origin}/genindex.html", wait_until="load")
+        page.evaluate("""() => { for (const src of ['http://example.com/a.png',
+                                                    'http://93.184.215.14/b.png']) {
+            const img = document.createElement('img'); img.src = src; document.body.append(img);
+        } }""")
+        page.wait_for_function("() => [...document.images].every(i => i.complete)")
+    finally:
+        page.close()
+    assert sorted(failed) == ["http://93.184.215.14/b.png", "http://example.com/a.png"]
+    assert sorted(p for p in problems if p.startswith("external")) == [
+        "external request http://93.184.215.14/b.png", "external request http://example.com/a.png"]
