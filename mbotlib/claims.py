@@ -115,6 +115,10 @@ class Claim:
             out.append(f"a {self.status!r} claim needs a note giving the cause")
         return out
 
+    def regression_floor(self) -> float:
+        """Below this, a value is recorded as 0 (the regression bound's ``abs``)."""
+        return self.regression.get("abs", 0.0)
+
     def resolution(self) -> Any:
         """What the tolerance resolves, element by element: ``abs + rel * |thesis|``, or where
         that is zero (an exact or an upper-bound claim) the last printed digit of ``thesis``;
@@ -180,8 +184,12 @@ def _close(kind: str, ours: Any, thesis: Any, tolerance: dict[str, float]) -> bo
     return bool(np.all(np.abs(a - b) <= bound * (1 + 1e-12)))
 
 
-def _as_plain(value: Any, kind: str) -> Any:
-    """A value as stored in YAML: str for expressions, float or nested lists of floats."""
+def _as_plain(value: Any, kind: str, floor: float = 0.0) -> Any:
+    """A value as stored in YAML: str for expressions, float or nested lists of floats, to 12
+    significant digits.  An element smaller than ``floor`` (the regression's ``abs``: the
+    ledger does not tell such a value from 0) is stored as 0: a residual at floating-point
+    noise, which differs from run to run with memory alignment, SIMD kernels and BLAS threads,
+    would otherwise change the ledger file on every `make ledger`."""
     if value is None:
         return None
     if kind == "expression":
@@ -189,6 +197,7 @@ def _as_plain(value: Any, kind: str) -> Any:
     array = np.asarray(value, dtype=float)
     if not np.all(np.isfinite(array)):
         raise ClaimError(f"value {value!r} is not finite")
+    array = np.where(np.abs(array) < floor, 0.0, array)
     rounded = np.vectorize(lambda v: float(f"{v:.12g}"))(array) if array.size else array
     return float(rounded) if array.ndim == 0 else rounded.tolist()
 
@@ -290,8 +299,9 @@ def check(claim_id: str, value: Any) -> Claim:
             raise ClaimError(f"{claim_id}: no value given, but the claim is {claim.status!r}")
     elif claim.ours is None:
         raise ClaimError(f"{claim_id}: no committed 'ours'; run `make ledger` to record it")
-    elif not _close(claim.kind, _as_plain(value, claim.kind), claim.ours, claim.regression):
-        raise ClaimError(f"{claim_id}: our value {brief(_as_plain(value, claim.kind))} no longer "
+    elif not _close(claim.kind, plain := _as_plain(value, claim.kind, claim.regression_floor()),
+                    claim.ours, claim.regression):
+        raise ClaimError(f"{claim_id}: our value {brief(plain)} no longer "
                          f"matches the committed ours={brief(claim.ours)} "
                          f"(bound {claim.regression}); re-record with `make ledger` if the change "
                          "is intended")
@@ -304,7 +314,7 @@ def check(claim_id: str, value: Any) -> Claim:
 def _record(claim: Claim, value: Any) -> Claim:
     """Write ``value`` as the claim's ``ours`` in its ledger file, and derive the status."""
     assert claim.file is not None
-    plain = _as_plain(value, claim.kind)
+    plain = _as_plain(value, claim.kind, claim.regression_floor())
     with open(claim.file, "r+", encoding="utf-8") as handle:
         fcntl.flock(handle, fcntl.LOCK_EX)
         raw = yaml.safe_load(handle.read())

@@ -146,6 +146,27 @@ def test_record_mode_writes_ours_and_status(ledger_dir, monkeypatch):
     assert claim.ours == 10.01 and claim.status == "reproduced"
 
 
+def test_recording_a_residual_is_deterministic(ledger_dir, monkeypatch):
+    """A residual at floating-point noise (it differs with memory alignment, SIMD kernels and
+    BLAS threads) records the same ``ours`` whatever the noise: the ledger file is the same
+    after every `make ledger`."""
+    (ledger_dir / "residual.yaml").write_text(
+        "chapter: '9'\ntitle: T\nclaims:\n- id: t.residual\n  source: Eq. (5)\n"
+        "  quantity: residual of an identity\n  unit: m\n  thesis: 0.0\n  ours: 0.0\n"
+        "  tolerance: {abs: 1.0e-12}\n  regression: {abs: 1.0e-10}\n  status: reproduced\n")
+    claims._ledger_cached.cache_clear()
+    monkeypatch.setenv(claims.RECORD_ENV, "1")
+    recorded = []
+    for residue in (5.50250695195e-22, 3.55075907117e-22, -2e-13):
+        claims.check("t.residual", residue)
+        recorded.append((ledger_dir / "residual.yaml").read_text())
+    assert recorded[0] == recorded[1] == recorded[2]
+    monkeypatch.delenv(claims.RECORD_ENV)
+    claims._ledger_cached.cache_clear()
+    assert claims.check("t.residual", 1e-20).ours == 0.0
+    assert claims.check("t.residual", 1e-20).status == "reproduced"
+
+
 def test_deviation_needs_a_note(tmp_path):
     (tmp_path / "x.yaml").write_text(LEDGER.replace("  note: a typo in the thesis\n", ""))
     ledger = claims.load_ledger(tmp_path)

@@ -69,7 +69,10 @@ def test_printed_step() -> None:
 
 
 def test_summary_shows_ours_at_the_tolerance() -> None:
-    claim = claims.get("ch3.eq47.least_squares")  # thesis 0, abs 1e-6: a residual of 2.6e-14
-    assert "ours < 1e-7 deg" in claim.summary()
+    residual = claims.Claim(id="t.angle", source="Eq. (1)", quantity="angle", unit="deg",
+                            thesis=0.0, tolerance={"abs": 1e-6}, status="reproduced",
+                            ours=2.6e-14)
+    assert residual.summary() == ("✓ t.angle [Eq. (1)] angle: thesis 0 deg, ours < 1e-7 deg "
+                                  "— reproduced")
     upper = claims.get("ch6.fig6_7.position_error_discrete")  # upper bound 0.00018, no tolerance
     assert "ours 0.000124 rad" in upper.summary()
