@@ -179,7 +179,7 @@ claims:
   quantity: max |theta4 from +-acos(c4) - theta4| over the test poses
   unit: rad
   thesis: 0.0
-  ours: 1.13198339591e-12
+  ours: 0.0
   tolerance:
     abs: 1.0e-09
   regression:
@@ -192,7 +192,7 @@ claims:
   quantity: max |theta4 from the half-angle form - theta4| over the test poses
   unit: rad
   thesis: 0.0
-  ours: 1.11644027356e-12
+  ours: 0.0
   tolerance:
     abs: 1.0e-09
   regression:
@@ -217,7 +217,7 @@ claims:
   quantity: max |theta5 from asin / pi - asin - theta5| over the test poses
   unit: rad
   thesis: 0.0
-  ours: 1.06528119659e-11
+  ours: 0.0
   tolerance:
     abs: 1.0e-09
   regression:
@@ -267,7 +267,7 @@ claims:
   quantity: max |theta6 = atan2(Px, Py) - atan2(k2, k1) - theta6| (wrapped) over the test poses
   unit: rad
   thesis: 0.0
-  ours: 1.7763568394e-15
+  ours: 0.0
   tolerance:
     abs: 1.0e-09
   regression:
@@ -296,7 +296,7 @@ claims:
   quantity: max |theta2 from Eq. (24) - theta2| over the test poses
   unit: rad
   thesis: 0.0
-  ours: 4.4408920985e-16
+  ours: 0.0
   tolerance:
     abs: 1.0e-09
   regression:
@@ -309,7 +309,7 @@ claims:
   quantity: max |theta3 from Eq. (25) - theta3| over the test poses
   unit: rad
   thesis: 0.0
-  ours: 1.82964754458e-13
+  ours: 0.0
   tolerance:
     abs: 1.0e-09
   regression:
@@ -322,7 +322,7 @@ claims:
   quantity: max |theta1 from Eq. (26) - theta1| over the test poses
   unit: rad
   thesis: 0.0
-  ours: 1.82964754458e-13
+  ours: 0.0
   tolerance:
     abs: 1.0e-09
   regression:
@@ -362,7 +362,7 @@ claims:
   quantity: max | |det J| - |det(J11) det(J22)| | over random poses
   unit: m^3
   thesis: 0.0
-  ours: 2.98155597434e-19
+  ours: 0.0
   tolerance:
     abs: 1.0e-15
   regression:
@@ -390,7 +390,7 @@ claims:
   quantity: max |det J| at q4 = pi (other joints random)
   unit: m^3
   thesis: 0.0
-  ours: 5.50250695195e-22
+  ours: 0.0
   tolerance:
     abs: 1.0e-15
   regression:
@@ -417,7 +417,7 @@ claims:
   quantity: max |det J| at q5 = pi/2, q6 = pi (other joints random)
   unit: m^3
   thesis: 0.0
-  ours: 5.01045529723e-20
+  ours: 0.0
   tolerance:
     abs: 1.0e-15
   regression:
