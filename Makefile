@@ -13,7 +13,7 @@ DEBIAN_PACKAGES := gcc-avr avr-libc arduino-core-avr simavr libsimavr-dev \
                    g++ make clang libclang-rt-14-dev python3-venv \
                    chromium fonts-noto-color-emoji
 
-.PHONY: book test debs venv clean ledger notebooks bench firmware
+.PHONY: book test lint debs venv clean ledger notebooks bench firmware
 
 # The notebooks run in parallel into the execution cache (cleared when mbotlib/, data/ or the
 # environment change), then the build reads it; its kernels draw figures inline, not Agg.
@@ -31,20 +31,26 @@ STEP := @tools/step.sh
 TEST_START := $(shell date +%s)
 
 test:
-	$(STEP) 1/8 "Debian packages" "make debs" $(MAKE) --no-print-directory debs
-	$(STEP) 2/8 "virtual environment ($(VENV) from requirements.txt)" "make venv" \
+	$(STEP) 1/9 "Debian packages" "make debs" $(MAKE) --no-print-directory debs
+	$(STEP) 2/9 "virtual environment ($(VENV) from requirements.txt)" "make venv" \
 	    $(MAKE) --no-print-directory venv
-	$(STEP) 3/8 "firmware: host tests, fuzzer, simulator harness" "make -C firmware test" \
+	$(STEP) 3/9 "lint: ruff and mypy" "make lint" $(MAKE) --no-print-directory lint
+	$(STEP) 4/9 "firmware: host tests, fuzzer, simulator harness" "make -C firmware test" \
 	    $(MAKE) -C firmware test
-	$(STEP) 4/8 "unit tests" "$(PY) -m pytest -n 2 tests" $(PY) -m pytest -n 2 tests
-	$(STEP) 5/8 "notebooks under nbval" "$(NBVAL) notebooks" $(NBVAL) notebooks
-	$(STEP) 6/8 "portability: notebooks again, SIMD dispatch off, generic OpenBLAS kernel" \
+	$(STEP) 5/9 "unit tests" "$(PY) -m pytest -n 2 tests" $(PY) -m pytest -n 2 tests
+	$(STEP) 6/9 "notebooks under nbval" "$(NBVAL) notebooks" $(NBVAL) notebooks
+	$(STEP) 7/9 "portability: notebooks again, SIMD dispatch off, generic OpenBLAS kernel" \
 	    "$(PY) tools/portability.py" $(PY) tools/portability.py
-	$(STEP) 7/8 "book: execute the notebooks, build the HTML" "make book" \
+	$(STEP) 8/9 "book: execute the notebooks, build the HTML" "make book" \
 	    $(MAKE) --no-print-directory book
-	$(STEP) 8/8 "browser: every page in headless Chromium" "$(PY) -m pytest tests/browser" \
+	$(STEP) 9/9 "browser: every page in headless Chromium" "$(PY) -m pytest tests/browser" \
 	    $(PY) -m pytest tests/browser
-	@echo "make test: all 8 steps passed in $$(( $$(date +%s) - $(TEST_START) )) s"
+	@echo "make test: all 9 steps passed in $$(( $$(date +%s) - $(TEST_START) )) s"
+
+# ruff on the code and the notebooks, mypy on the package, tools and tests (pyproject.toml).
+lint: venv
+	$(VENV)/bin/ruff check .
+	$(VENV)/bin/mypy
 
 venv: debs $(STAMP)
 

@@ -56,9 +56,8 @@ import numpy as np
 import yaml
 
 from . import report
-from .data import DATA_DIR, DataError
+from .data import DataError, data_dir
 
-CLAIMS_DIR = DATA_DIR / "claims"
 STATUSES = ("reproduced", "deviates", "not-reproducible")
 #: How a status is shown: in ``Claim.summary()`` under each check, and in the tables.
 MARKS = {"reproduced": "✓", "deviates": "≠", "not-reproducible": "∅"}
@@ -299,6 +298,11 @@ def read_ledger_file(path: Path) -> tuple[dict[str, Any], list[Claim]]:
     return header, claims
 
 
+
+def claims_dir() -> Path:
+    """The ledger's directory, ``claims/`` of :func:`mbotlib.data.data_dir`."""
+    return data_dir() / "claims"
+
 @cache
 def _ledger_cached() -> dict[str, Claim]:
     return load_ledger()
@@ -307,7 +311,7 @@ def _ledger_cached() -> dict[str, Claim]:
 def load_ledger(directory: Path | None = None) -> dict[str, Claim]:
     """Every claim of every ledger file, by id (ids are unique across files)."""
     out: dict[str, Claim] = {}
-    for path in sorted(Path(directory or CLAIMS_DIR).glob("*.yaml")):
+    for path in sorted(Path(directory or claims_dir()).glob("*.yaml")):
         for claim in read_ledger_file(path)[1]:
             if claim.id in out:
                 raise DataError(f"{path}: claim id {claim.id!r} is also in {out[claim.id].file}")
@@ -321,7 +325,7 @@ def get(claim_id: str) -> Claim:
     try:
         return ledger[claim_id]
     except KeyError:
-        raise KeyError(f"no claim {claim_id!r} in {CLAIMS_DIR}") from None
+        raise KeyError(f"no claim {claim_id!r} in {claims_dir()}") from None
 
 
 def check(claim_id: str, value: Any) -> Claim:
@@ -400,110 +404,6 @@ def dump_ledger(raw: dict[str, Any]) -> str:
                      allow_unicode=True, width=100)
 
 
-# --- results of our own system, beyond the thesis: data/results.yaml ---------------------------
-#
-# The same mechanism for numbers that are not the thesis's: each result has a ``target`` (what
-# our system must achieve, with ``kind: upper-bound`` for "at most") instead of ``thesis``,
-# ``ours`` recorded by the code (MBOT_RECORD_CLAIMS=1), a ``regression`` bound, and a status
-# ``meets`` or ``misses`` (with a note saying why) derived from them; their evidence is
-# ``companion`` (a property of this project's own code).
-
-RESULTS_FILE = DATA_DIR / "results.yaml"
-#: A result's status, and the ledger status whose logic it follows.
-RESULT_STATUSES = {"meets": "reproduced", "misses": "deviates"}
-RESULT_MARKS = {"meets": "✓", "misses": "✗"}
-
-
-@dataclass
-class Result(Claim):
-    """One entry of ``data/results.yaml``; ``thesis`` holds the target."""
-
-    @property
-    def result_status(self) -> str:
-        return {v: k for k, v in RESULT_STATUSES.items()}.get(self.status, self.status)
-
-    def summary(self) -> str:
-        unit = "" if self.unit in ("-", "") else f" {self.unit}"
-        bound = "at most " if self.kind == "upper-bound" else ""
-        return (f"{RESULT_MARKS.get(self.result_status, '?')} {self.id} [{self.source}] "
-                f"{self.quantity}: target {bound}{brief(self.thesis)}{unit}, ours "
-                f"{brief(self.ours)}{unit} — {self.result_status}")
-
-
-def _result_entry(entry: dict[str, Any], path: Path) -> dict[str, Any]:
-    if not isinstance(entry, dict) or "target" not in entry or "thesis" in entry:
-        raise DataError(f"{path}: each result has a 'target' (and no 'thesis'): {entry!r}")
-    if entry.get("status") not in RESULT_STATUSES:
-        raise DataError(f"{path}, result {entry.get('id')!r}: status must be one of "
-                        f"{tuple(RESULT_STATUSES)}")
-    out = {k: v for k, v in entry.items() if k != "target"}
-    out["thesis"], out["status"] = entry["target"], RESULT_STATUSES[entry["status"]]
-    return out
-
-
-@cache
-def load_results(path: Path = RESULTS_FILE) -> dict[str, Result]:
-    """Every result of ``data/results.yaml``, by id."""
-    try:
-        raw = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
-    except yaml.YAMLError as error:
-        raise DataError(f"{path}: not valid YAML: {error}") from None
-    if not isinstance(raw, dict) or not isinstance(raw.get("results"), list):
-        raise DataError(f"{path}: expected a mapping with a 'results' list")
-    out: dict[str, Result] = {}
-    for entry in raw["results"]:
-        claim = _parse(_result_entry(entry, Path(path)), "results", Path(path))
-        if claim.id in out:
-            raise DataError(f"{path}: result id {claim.id!r} appears twice")
-        out[claim.id] = Result(**vars(claim))
-    return out
-
-
-def check_result(result_id: str, value: Any) -> Result:
-    """:func:`check` for a result of ``data/results.yaml``."""
-    try:
-        result = load_results()[result_id]
-    except KeyError:
-        raise KeyError(f"no result {result_id!r} in {RESULTS_FILE}") from None
-    _verify(result, value, _record_result)
-    return result
-
-
-def _record_result(result: Claim, value: Any) -> Claim:
-    assert result.file is not None
-    plain = _as_plain(value, result.kind)
-    with open(result.file, "r+", encoding="utf-8") as handle:
-        fcntl.flock(handle, fcntl.LOCK_EX)
-        raw = yaml.safe_load(handle.read())
-        for entry in raw["results"]:
-            if entry["id"] == result.id:
-                entry["ours"] = result.ours = plain
-                result.status = result.expected_status()
-                entry["status"] = {v: k for k, v in RESULT_STATUSES.items()}[result.status]
-        handle.seek(0)
-        handle.truncate()
-        order = ("id", "source", "quantity", "unit", "kind", "target", "ours", "tolerance",
-                 "regression", "status", "evidence", "note")
-        results = [{k: e[k] for k in order if k in e} for e in raw["results"]]
-        header = {k: v for k, v in raw.items() if k != "results"}
-        handle.write(yaml.dump({**header, "results": results}, Dumper=_LedgerDumper,
-                               sort_keys=False, allow_unicode=True, width=100))
-    load_results.cache_clear()
-    return result
-
-
-def results_table(results: dict[str, Result] | None = None) -> str:
-    """The results as a Markdown table: target, ours, status."""
-    results = load_results() if results is None else results
-    lines = ["| result | quantity | target | ours | status |", "|---|---|---|---|---|"]
-    for r in results.values():
-        unit = "" if r.unit in ("-", "") else f" {r.unit}"
-        bound = "≤ " if r.kind == "upper-bound" else ""
-        lines.append(f"| `{r.id}` | {r.quantity} | {bound}{brief(r.thesis)}{unit} | "
-                     f"{brief(r.ours)}{unit} | {RESULT_MARKS[r.result_status]} {r.result_status} |")
-    return "\n".join(lines)
-
-
 def counts(ledger: dict[str, Claim] | None = None) -> tuple[Counter[str], dict[str, Counter[str]]]:
     """Counts by status, and by chapter then status."""
     ledger = load_ledger() if ledger is None else ledger
@@ -540,33 +440,6 @@ def evidence_summary(ledger: dict[str, Claim] | None = None) -> str:
             f"more agree but are not evidence that the thesis holds ({', '.join(others)}).")
 
 
-def readme_counts(ledger: dict[str, Claim] | None = None) -> str:
-    """The counts as README.md states them (a test keeps the two equal)."""
-    ledger = load_ledger() if ledger is None else ledger
-    by_status, _ = counts(ledger)
-    held = len(holding(ledger))
-    return (f"The ledger holds {len(ledger)} claims: {by_status['reproduced']} reproduced, "
-            f"of which "
-            f"{held} from the thesis's own inputs (evidence `independent`, the only ones counted "
-            f"as evidence that the thesis holds) and {by_status['reproduced'] - held} that agree "
-            f"but restate an input, confirm a value fitted to them, describe this project's "
-            f"firmware or hold a simulation against a measurement; {by_status['deviates']} "
-            f"deviate and {by_status['not-reproducible']} are not reproducible.")
-
-
-def evidence_table(ledger: dict[str, Claim] | None = None) -> str:
-    """The counts by evidence kind and status as a Markdown table, with what each kind means."""
-    ledger = load_ledger() if ledger is None else ledger
-    by_kind = evidence_counts(ledger)
-    lines = ["| evidence | meaning | " + " | ".join(STATUSES) + " | total |",
-             "|---|---|" + "---:|" * (len(STATUSES) + 1)]
-    for kind, meaning in EVIDENCE.items():
-        row = by_kind[kind]
-        lines.append(f"| `{kind}` | {meaning} | " + " | ".join(str(row[s]) for s in STATUSES)
-                     + f" | {sum(row.values())} |")
-    return "\n".join(lines)
-
-
 def chapter_key(chapter: str) -> tuple[int, int, str]:
     """Sort key: the front matter ("0") and chapters 1..7 first, then appendices A..D."""
     return (0, int(chapter), "") if chapter.isdigit() else (1, 0, chapter)
@@ -586,61 +459,6 @@ def chapter_name(chapter: str) -> str:
         return CHAPTERS["0"]
     kind = "Chapter" if chapter.isdigit() else "Appendix"
     return f"{kind} {chapter}" + (f": {CHAPTERS[chapter]}" if chapter in CHAPTERS else "")
-
-
-def counts_table(ledger: dict[str, Claim] | None = None) -> str:
-    """The counts by chapter and status as a Markdown table, with a row of totals."""
-    ledger = load_ledger() if ledger is None else ledger
-    by_status, by_chapter = counts(ledger)
-    lines = ["| chapter | " + " | ".join(STATUSES) + " | total |",
-             "|---|" + "---:|" * (len(STATUSES) + 1)]
-    for chapter in sorted(by_chapter, key=chapter_key):
-        row = by_chapter[chapter]
-        lines.append(f"| {chapter_name(chapter)} | " + " | ".join(str(row[s]) for s in STATUSES)
-                     + f" | {sum(row.values())} |")
-    lines.append("| **all** | " + " | ".join(f"**{by_status[s]}**" for s in STATUSES)
-                 + f" | **{len(ledger)}** |")
-    return "\n".join(lines)
-
-
-#: The columns :func:`markdown_table` can show: ``claim`` is the id with its source, ``cause``
-#: the note under another heading.
-TABLE_COLUMNS = ("id", "source", "claim", "quantity", "thesis", "ours", "status", "evidence",
-                 "note", "cause")
-
-
-def markdown_table(claims: list[Claim],
-                   columns: tuple[str, ...] = ("id", "source", "quantity", "thesis", "ours",
-                                               "status", "note")) -> str:
-    """The claims as a Markdown table of ``columns`` (from :data:`TABLE_COLUMNS`).  Values
-    carry their unit; formulas are shown as code."""
-    unknown = set(columns) - set(TABLE_COLUMNS)
-    if unknown:
-        raise ValueError(f"unknown column(s) {sorted(unknown)}; choose from {list(TABLE_COLUMNS)}")
-
-    def value(c: Claim, v: Any) -> str:
-        if v is None:
-            return "—"
-        if c.kind == "expression":
-            return "`" + str(v).replace("`", "'") + "`"
-        shown = brief(v) if v is c.thesis else c.shown(v)
-        return shown + ("" if c.unit in ("-", "") else f" {c.unit}")
-
-    def cells(c: Claim) -> dict[str, str]:
-        return {"id": f"`{c.id}`", "source": c.source, "claim": f"`{c.id}` ({c.source})",
-                "quantity": c.quantity,
-                "thesis": value(c, c.thesis), "ours": value(c, c.ours),
-                "status": f"{MARKS.get(c.status, '?')} {c.status}", "evidence": c.evidence,
-                "note": c.note,
-                "cause": c.note}
-
-    lines = ["| " + " | ".join(columns) + " |",
-             "|" + "---|" * len(columns)]
-    for c in claims:
-        row = cells(c)
-        lines.append("| " + " | ".join(row[k].replace("|", "\\|").replace("\n", " ")
-                                      for k in columns) + " |")
-    return "\n".join(lines)
 
 
 def main(argv: list[str] | None = None) -> int:

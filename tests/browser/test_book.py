@@ -194,6 +194,7 @@ def origin() -> Iterator[str]:
     server = subprocess.Popen([sys.executable, "-c", _SERVER, str(HTML)],
                               stdout=subprocess.PIPE, text=True)
     try:
+        assert server.stdout is not None
         port = int(server.stdout.readline())
         yield f"http://127.0.0.1:{port}"
     finally:
@@ -305,7 +306,9 @@ def test_page(docname: str, origin: str, browser: BrowserContext) -> None:
         for frame in page.locator("iframe.mbot-meshcat").element_handles():
             try:
                 frame.scroll_into_view_if_needed(timeout=budget.ms())
-                frame.content_frame().wait_for_function(_SCENE_DRAWN, timeout=budget.ms())
+                content = frame.content_frame()
+                assert content is not None, "a meshcat iframe without a document"
+                content.wait_for_function(_SCENE_DRAWN, timeout=budget.ms())
             except Error as error:
                 problems.append(f"meshcat viewer without a drawn canvas: "
                                 f"{error.message.splitlines()[0]}")
