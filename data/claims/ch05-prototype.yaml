@@ -30,7 +30,8 @@ claims:
   status: reproduced
   evidence: companion
   note: 'Ours is the mean period between rising edges of the probe pin PB0, measured cycle-exactly in
-    simavr over 3.4 s of simulated time of continuous serial traffic (mbotlib.controller.sim.serial_load_script);
+    simavr over six deterministic runs of randomised hostile serial traffic (mbotlib.controller.traffic:
+    every command, malformed lines, random bytes, real-time bytes anywhere, status queries; seeds 400-405);
     here one ATmega328P runs all six joints (the thesis: two per joint-controller ATmega328).'
 - id: ch5.firmware.loop_period_range
   source: §5.3, p. 52
@@ -50,11 +51,13 @@ claims:
   evidence: companion
   note: The printed loop time is fixed; the tolerance is the firmware's 1 % jitter budget.  The timer
     interrupt waits until 512 cycles after the compare match and aligns to the cycle before it samples,
-    so the period is exactly 12,800 cycles whatever the main loop was doing (its longest critical section
-    is 363 cycles).
+    so the period is exactly 12,800 cycles whatever the main loop was doing (under the hostile traffic
+    the least margin it left was printed with the figures; no critical section of the main loop holds
+    a division).
 - id: ch5.firmware.outer_period
   source: §4.2.2, Eq. (100), p. 44
-  quantity: period of the outer (position) loop, between rising edges of the probe pin PB1, same run
+  quantity: period of the outer (position) loop, the longest between rising edges of the probe pin PB1,
+    same runs (a reset, Ctrl-X, restarts the outer period, so a shorter one follows it)
   unit: us
   kind: number
   thesis: 3200
@@ -67,19 +70,24 @@ claims:
 - id: ch5.firmware.tick_worst
   source: §4.1, p. 28; §5.3, p. 52
   quantity: worst-case duration of the control tick of all six joints (probe pin PB0 high) under continuous
-    serial traffic, against the 600~800 us latency the thesis gives for a joint controller's main loop
-    (two joints)
+    randomised hostile serial traffic, against the 600~800 us latency the thesis gives for a joint controller's
+    main loop (two joints)
   unit: us
   kind: upper-bound
   thesis: 800
-  ours: 195.312
+  ours: 198.188
   tolerance: {}
   status: reproduced
   evidence: companion
-  note: Deterministic run on the simulated ATmega328P at 16 MHz (3,125 cycles); the tick's budget is 200
-    us.  Fixed-point difference equations (16 x 16-bit products, byte shifts, no division or float), the
-    six joints in assembly, the outer loops staggered over the ticks.  An earlier floating-point version
-    took 698 us at worst.
+  note: 'The worst over six deterministic runs on the simulated ATmega328P at 16 MHz of randomised hostile
+    traffic (mbotlib.controller.traffic.hostile_script, seeds 400-405: every command in and out of the
+    limits, malformed lines, random bytes, the real-time bytes anywhere, status queries; tests/test_firmware_safety.py
+    asserts <= 200 us and no overrun); the tick''s budget is 200 us.  Fixed-point difference equations
+    (16 x 16-bit products, byte shifts, no division or float), the six joints in assembly, the outer loops
+    staggered over the ticks, the streamed reference and the hard-limit checks spread over the ticks that
+    have room.  An earlier floating-point version took 698 us at worst; an earlier version of this firmware,
+    whose reset and stop paths ran in the tick, 225-228 us under this traffic (and one seed of six overran:
+    period 798.5-801.5 us).'
 - id: ch5.driver.stall_current
   source: §5.3, p. 52
   quantity: stall current of one motor at the 5 V drive supply, V/R_a, against the motor driver IC's 0.6
