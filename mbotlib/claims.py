@@ -57,6 +57,7 @@ import yaml
 
 from . import report
 from .data import DataError, data_dir
+from .report import brief
 
 STATUSES = ("reproduced", "deviates", "not-reproducible")
 #: How a status is shown: in ``Claim.summary()`` under each check, and in the tables.
@@ -143,51 +144,18 @@ class Claim:
             out.append(f"a {self.status!r} claim needs a note giving the cause")
         return out
 
-    def regression_floor(self) -> float:
-        """Below this, a value is recorded as 0 (the regression bound's ``abs``)."""
-        return self.regression.get("abs", 0.0)
-
-    def resolution(self) -> Any:
-        """What the tolerance resolves, element by element: ``abs + rel * |thesis|``, or where
-        that is zero (an exact or an upper-bound claim) the last printed digit of ``thesis``;
-        ``None`` for a formula or a claim without a thesis number."""
-        if self.kind == "expression" or self.thesis is None:
-            return None
-        thesis = np.asarray(self.thesis, dtype=float)
-        step = self.tolerance.get("abs", 0.0) + self.tolerance.get("rel", 0.0) * np.abs(thesis)
-        printed = np.vectorize(report.printed_step, otypes=[float])(thesis)
-        step = np.where(step > 0, step, printed)
-        return float(step) if step.ndim == 0 else step
-
     def shown(self, value: Any) -> str:
-        """``value`` (ours) as the ledger prints it: rounded to what :meth:`resolution`
-        justifies, without noise digits or a signed zero (:func:`mbotlib.report.number`)."""
-        step = self.resolution()
-        if value is None or step is None or isinstance(value, str):
+        """``value`` at the digits its tolerance justifies (:func:`.report.tolerance_step`)."""
+        if (value is None or isinstance(value, str) or self.kind == "expression"
+                or self.thesis is None or np.shape(value) != np.shape(self.thesis)):
             return brief(value)
-        if np.shape(value) != np.shape(step):
-            return brief(value)
-        return report.number(value, step=step)
+        return report.number(value, step=report.tolerance_step(self.thesis, self.tolerance))
 
     def summary(self) -> str:
-        """One line: mark, id, source, quantity, the thesis value as printed and ours at the
-        precision the tolerance justifies, and the status."""
         mark = MARKS.get(self.status, "?")
         unit = "" if self.unit in ("-", "") else f" {self.unit}"
         return (f"{mark} {self.id} [{self.source}] {self.quantity}: thesis {brief(self.thesis)}"
                 f"{unit}, ours {self.shown(self.ours)}{unit} — {self.status}")
-
-
-def brief(value: Any) -> str:
-    """A value for display: numbers to 6 significant digits, formulas as text, None as —."""
-    if value is None:
-        return "—"
-    if isinstance(value, str):
-        return value
-    array = np.asarray(value, dtype=float)
-    if array.ndim == 0:
-        return f"{float(array):.6g}"
-    return "[" + ", ".join(f"{v:.6g}" for v in array.ravel()) + "]"
 
 
 def _close(kind: str, ours: Any, thesis: Any, tolerance: dict[str, float]) -> bool:
@@ -221,12 +189,9 @@ def _same(label: Any, thesis: Any) -> bool:
         return False
 
 
-def _as_plain(value: Any, kind: str, floor: float = 0.0) -> Any:
-    """A value as stored in YAML: str for expressions, float or nested lists of floats, to 12
-    significant digits.  An element smaller than ``floor`` (the regression's ``abs``: the
-    ledger does not tell such a value from 0) is stored as 0: a residual at floating-point
-    noise, which differs from run to run with memory alignment, SIMD kernels and BLAS threads,
-    would otherwise change the ledger file on every `make ledger`."""
+def _as_plain(value: Any, kind: str, regression: dict[str, float] | None = None) -> Any:
+    """A value as stored in YAML: str for expressions, floats to 12 digits; below the
+    ``regression``'s ``abs`` 0, so residual noise (alignment, SIMD, threads) records the same."""
     if value is None:
         return None
     if kind == "expression":
@@ -234,7 +199,7 @@ def _as_plain(value: Any, kind: str, floor: float = 0.0) -> Any:
     array = np.asarray(value, dtype=float)
     if not np.all(np.isfinite(array)):
         raise ClaimError(f"value {value!r} is not finite")
-    array = np.where(np.abs(array) < floor, 0.0, array)
+    array = np.where(np.abs(array) < (regression or {}).get("abs", 0.0), 0.0, array)
     rounded = np.vectorize(lambda v: float(f"{v:.12g}"))(array) if array.size else array
     return float(rounded) if array.ndim == 0 else rounded.tolist()
 
@@ -350,7 +315,7 @@ def _verify(claim: Claim, value: Any, record: Any) -> Claim:
             raise ClaimError(f"{claim_id}: no value given, but the claim is {claim.status!r}")
     elif claim.ours is None:
         raise ClaimError(f"{claim_id}: no committed 'ours'; run `make ledger` to record it")
-    elif not _close(claim.kind, plain := _as_plain(value, claim.kind, claim.regression_floor()),
+    elif not _close(claim.kind, plain := _as_plain(value, claim.kind, claim.regression),
                     claim.ours, claim.regression):
         raise ClaimError(f"{claim_id}: our value {brief(plain)} no longer "
                          f"matches the committed ours={brief(claim.ours)} "
@@ -365,7 +330,7 @@ def _verify(claim: Claim, value: Any, record: Any) -> Claim:
 def _record(claim: Claim, value: Any) -> Claim:
     """Write ``value`` as the claim's ``ours`` in its ledger file, and derive the status."""
     assert claim.file is not None
-    plain = _as_plain(value, claim.kind, claim.regression_floor())
+    plain = _as_plain(value, claim.kind, claim.regression)
     with open(claim.file, "r+", encoding="utf-8") as handle:
         fcntl.flock(handle, fcntl.LOCK_EX)
         raw = yaml.safe_load(handle.read())

@@ -83,7 +83,7 @@ def number(value: Any, spec: str = ".6g", *, step: Any = None) -> str:
 
     ``spec`` is a format specification (``".4f"``, ``"8.3e"``, ``"+.6f"``, ``".2%"``), applied
     to each element; ``step`` instead rounds each element to what a resolution of ``step``
-    justifies (a claim's tolerance, :meth:`mbotlib.claims.Claim.resolution`; a scalar or one
+    justifies (a claim's tolerance, :func:`tolerance_step`; a scalar or one
     per element).  Arrays print as ``[a, b, c]``, a matrix one row per line.
     """
     array = np.asarray(value)
@@ -121,3 +121,24 @@ def printed_step(value: float) -> float:
     mantissa, _, exponent = f"{float(value):.12g}".partition("e")
     decimals = len(mantissa.partition(".")[2])
     return 10.0 ** (int(exponent or 0) - decimals)
+
+
+def tolerance_step(thesis: Any, tolerance: dict[str, float]) -> Any:
+    """What a claim's tolerance resolves, element by element: ``abs + rel * |thesis|``, or where
+    that is zero (an exact or an upper-bound claim) the last printed digit of ``thesis``."""
+    values = np.asarray(thesis, dtype=float)
+    step = tolerance.get("abs", 0.0) + tolerance.get("rel", 0.0) * np.abs(values)
+    step = np.where(step > 0, step, np.vectorize(printed_step, otypes=[float])(values))
+    return float(step) if step.ndim == 0 else step
+
+
+def brief(value: Any) -> str:
+    """A value for display: numbers to 6 significant digits, formulas as text, None as —."""
+    if value is None:
+        return "—"
+    if isinstance(value, str):
+        return value
+    array = np.asarray(value, dtype=float)
+    if array.ndim == 0:
+        return f"{float(array):.6g}"
+    return "[" + ", ".join(f"{v:.6g}" for v in array.ravel()) + "]"

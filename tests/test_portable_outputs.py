@@ -22,7 +22,7 @@ import nbformat
 import pytest
 
 from mbotlib import claims
-from mbotlib.report import last_decade
+from mbotlib.report import last_decade, tolerance_step
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = [*sorted((ROOT / "notebooks").glob("*.ipynb")),
@@ -96,9 +96,9 @@ def _claim_digit_problems(line: str, ledger: dict[str, claims.Claim]) -> list[st
     if not match or match["id"] not in ledger:
         return []
     claim = ledger[match["id"]]
-    step = claim.resolution()
-    if step is None or claim.ours is None:
+    if claim.kind == "expression" or claim.ours is None or claim.thesis is None:
         return []
+    step = tolerance_step(claim.thesis, claim.tolerance)
     ours = match["ours"]
     if claim.unit not in ("", "-"):
         ours = ours.removesuffix(" " + claim.unit)
@@ -240,4 +240,5 @@ def test_printed_decade_and_digits() -> None:
         [-4, 2, -12, 0, -3]
     assert [significant_digits(t) for t in ("0.000124", "726600", "1.0000", "-0.")] == \
         [3, 4, 5, 0]
-    assert math.isclose(claims.get("ch4.fig4_3.rise").resolution(), 1e-3)
+    rise = claims.get("ch4.fig4_3.rise")
+    assert math.isclose(tolerance_step(rise.thesis, rise.tolerance), 1e-3)
