@@ -8,6 +8,9 @@ or 1.  Used by :mod:`mbotlib.kinematics` and :mod:`mbotlib.dynamics`.
 
 from __future__ import annotations
 
+import math
+from collections.abc import Sequence
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -58,16 +61,6 @@ def vadd(*vectors: Vec) -> Vec:
             add(*(v[2] for v in vectors)))
 
 
-def cos_sin(angle: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """``cos`` and ``sin`` through the tangent half-angle, ``t = tan(θ/2)``,
-    ``cos θ = (1 − t²)/(1 + t²)``, ``sin θ = 2t/(1 + t²)``: one vectorized ``tan`` instead of
-    numpy's scalar-path float64 ``cos`` and ``sin`` (several times faster; errors of a few ulp)."""
-    t = np.tan(0.5 * angle)
-    t2 = t * t
-    inverse = 1.0 / (1.0 + t2)
-    return (1.0 - t2) * inverse, 2.0 * t * inverse
-
-
 def vsub(a: Vec, b: Vec) -> Vec:
     return (sub(a[0], b[0]), sub(a[1], b[1]), sub(a[2], b[2]))
 
@@ -95,80 +88,186 @@ def dense(c: Component, n: int) -> NDArray[np.float64]:
 # ----------------------------------------------------------------- kernels by tracing
 #
 # Running a component computation once on symbolic inputs records it as straight-line code,
-# with the constant folding above already applied.  The compiled kernel then runs on (N,)
-# arrays for a batch, or on Python floats for one pose, with no per-operation overhead.
+# with the constant folding above already applied.  The tape keeps signs aside (a negation
+# costs nothing; ``a + (-b)`` is recorded as ``a - b``) and records each distinct product or
+# sum once.  One tape gives two kernels: plain Python on floats for one pose, and numpy on
+# chunks of a batch, each operation writing into a preallocated work row (``ufunc(a, b, out)``),
+# so that a batch of any size allocates nothing per operation and stays in cache.
+
+#: Poses per chunk of a batched kernel (a work row of 16 kB; fastest of 512-4096 measured).
+CHUNK = 2048
+
+_OPS = {"+": "add", "-": "subtract", "*": "multiply"}
 
 
 class _Tape:
     def __init__(self) -> None:
-        self.lines: list[tuple[str, str, tuple[str, ...]]] = []
+        self.lines: list[tuple[str, str, str, str]] = []   # (name, op, left, right)
+        self.memo: dict[tuple[str, str, str], str] = {}
 
-    def emit(self, template: str, *operands: object) -> Symbol:
-        name = f"t{len(self.lines)}"
-        refs = tuple(o.name for o in operands if isinstance(o, Symbol))
-        self.lines.append((name, template.format(*(_ref(o) for o in operands)), refs))
-        return Symbol(self, name)
+    def emit(self, op: str, left: str, right: str) -> str:
+        key = (op, *sorted((left, right))) if op in "+*" else (op, left, right)
+        if key not in self.memo:
+            self.memo[key] = f"t{len(self.lines)}"
+            self.lines.append((self.memo[key], op, left, right))
+        return self.memo[key]
 
 
-def _ref(value: object) -> str:
-    return value.name if isinstance(value, Symbol) else repr(float(value))  # type: ignore[arg-type]
+def _split(value: object) -> tuple[str, bool]:
+    """``(reference to |value|, value is negative)``."""
+    if isinstance(value, Symbol):
+        return value.name, value.negative
+    number = float(value)  # type: ignore[arg-type]
+    return repr(abs(number)), number < 0.0
 
 
 class Symbol:
-    """A traced value; arithmetic on it appends a line to its tape."""
+    """A traced value, ``±`` a tape entry; arithmetic on it appends to its tape."""
 
-    __slots__ = ("tape", "name")
+    __slots__ = ("tape", "name", "negative")
 
-    def __init__(self, tape: _Tape, name: str) -> None:
-        self.tape, self.name = tape, name
-
-    def __mul__(self, other: object) -> Symbol:
-        return self.tape.emit("{} * {}", self, other)
-
-    def __rmul__(self, other: object) -> Symbol:
-        return self.tape.emit("{} * {}", other, self)
-
-    def __add__(self, other: object) -> Symbol:
-        return self.tape.emit("{} + {}", self, other)
-
-    def __radd__(self, other: object) -> Symbol:
-        return self.tape.emit("{} + {}", other, self)
-
-    def __sub__(self, other: object) -> Symbol:
-        return self.tape.emit("{} - {}", self, other)
-
-    def __rsub__(self, other: object) -> Symbol:
-        return self.tape.emit("{} - {}", other, self)
+    def __init__(self, tape: _Tape, name: str, negative: bool = False) -> None:
+        self.tape, self.name, self.negative = tape, name, negative
 
     def __neg__(self) -> Symbol:
-        return self.tape.emit("-{}", self)
+        return Symbol(self.tape, self.name, not self.negative)
+
+    def __add__(self, other: object) -> Symbol:
+        (a, na), (b, nb) = _split(self), _split(other)
+        if na == nb:
+            return Symbol(self.tape, self.tape.emit("+", a, b), na)
+        return Symbol(self.tape, self.tape.emit("-", b, a) if na else self.tape.emit("-", a, b))
+
+    __radd__ = __add__
+
+    def __sub__(self, other: object) -> Symbol:
+        return self + (-other)  # type: ignore[operator]
+
+    def __rsub__(self, other: object) -> Symbol:
+        return (-self) + other
+
+    def __mul__(self, other: object) -> Symbol | float:
+        (a, na), (b, nb) = _split(self), _split(other)
+        if b == "0.0":
+            return 0.0
+        if b == "1.0":
+            return Symbol(self.tape, a, na != nb)
+        return Symbol(self.tape, self.tape.emit("*", a, b), na != nb)
+
+    __rmul__ = __mul__
 
 
-def trace(function, n_inputs: int):  # noqa: ANN001, ANN201
-    """Compile ``function(*inputs) -> sequence of components`` into a straight-line kernel.
+class Kernel:
+    """A traced computation: :meth:`scalar` on floats, :meth:`batch` on arrays in chunks."""
 
-    The kernel takes ``n_inputs`` positional components and returns the output tuple (floats
-    for constant outputs).  Temporaries are deleted after their last use.
-    """
-    tape = _Tape()
-    inputs = [Symbol(tape, f"x{i}") for i in range(n_inputs)]
-    outputs = list(function(*inputs))
-    needed = {o.name for o in outputs if isinstance(o, Symbol)}
-    last_use: dict[str, int] = {}
-    for index, (_, _, refs) in enumerate(tape.lines):
-        for ref in refs:
-            last_use[ref] = index
-    body = []
-    for index, (name, expression, refs) in enumerate(tape.lines):
-        body.append(f"    {name} = {expression}")
-        dead = [r for r in refs if last_use[r] == index and r not in needed and r.startswith("t")]
-        if dead:
-            body.append(f"    del {', '.join(sorted(set(dead)))}")
-    result = ", ".join(_ref(o) for o in outputs)
-    source = (f"def kernel({', '.join(s.name for s in inputs)}):\n" + "\n".join(body)
-              + f"\n    return ({result},)\n")
-    namespace: dict[str, object] = {}
+    def __init__(self, tape: _Tape, n_inputs: int, outputs: list[object]) -> None:
+        self.n_inputs = n_inputs
+        self.outputs = [_split(o) for o in outputs]
+        self.source = _scalar_source(tape, n_inputs, self.outputs)
+        self.scalar = _compile(self.source)
+        array_source, self.n_registers = _array_source(tape, n_inputs, self.outputs)
+        self.array_source = array_source
+        self._array = _compile(array_source)
+
+    def batch(self, n: int, prepare, outputs: Sequence[NDArray[np.float64]]) -> None:  # noqa: ANN001
+        """Evaluate on ``n`` poses into the ``(n,)`` (possibly strided) ``outputs``.
+
+        ``prepare(start, stop, rows)`` returns the ``n_inputs`` input arrays of poses
+        ``start:stop``; it may compute them into ``rows``, a ``(n_inputs, stop - start)`` work
+        block, or return views of its own data.
+        """
+        size = min(n, CHUNK)
+        work = np.empty((self.n_inputs + self.n_registers, size))
+        for start in range(0, n, size):
+            stop = min(start + size, n)
+            block = work if stop - start == size else work[:, :stop - start]
+            inputs = prepare(start, stop, block[:self.n_inputs])
+            self._array(*inputs, *block[self.n_inputs:], *(o[start:stop] for o in outputs))
+
+
+def _compile(source: str):  # noqa: ANN202
+    namespace: dict[str, object] = {name: getattr(np, name) for name in
+                                    (*_OPS.values(), "negative", "copyto")}
     exec(compile(source, "<mbotlib kernel>", "exec"), namespace)  # noqa: S102 - generated here
-    kernel = namespace["kernel"]
-    kernel.source = source  # type: ignore[attr-defined]
-    return kernel
+    return namespace["kernel"]
+
+
+def _scalar_source(tape: _Tape, n_inputs: int, outputs: list[tuple[str, bool]]) -> str:
+    body = [f"    {name} = {left} {op} {right}" for name, op, left, right in tape.lines]
+    result = ", ".join(("-" if negative else "") + ref for ref, negative in outputs)
+    return (f"def kernel({', '.join(f'x{i}' for i in range(n_inputs))}):\n" + "\n".join(body)
+            + f"\n    return ({result},)\n")
+
+
+def _array_source(tape: _Tape, n_inputs: int, outputs: list[tuple[str, bool]]
+                  ) -> tuple[str, int]:
+    """The chunk kernel: every tape entry written into a work row (``r*``), reused after the
+    entry's last use, or straight into its output (``o*``) when it is one."""
+    last_use = {ref: index for index, (_, _, *refs) in enumerate(tape.lines) for ref in refs}
+    kept = {ref for ref, _ in outputs}
+    direct = {}
+    for k, (ref, negative) in enumerate(outputs):
+        if ref.startswith("t") and not negative and ref not in direct:
+            direct[ref] = f"o{k}"
+    where: dict[str, str] = {f"x{i}": f"x{i}" for i in range(n_inputs)}
+    free: list[str] = []
+    n_registers = 0
+    body = []
+    for index, (name, op, left, right) in enumerate(tape.lines):
+        operands = [where.get(ref, ref) for ref in (left, right)]
+        for ref in {left, right}:
+            if ref.startswith("t") and ref not in kept and last_use[ref] == index:
+                free.append(where[ref])
+        if name in direct:
+            where[name] = direct[name]
+        elif free:
+            where[name] = free.pop()
+        else:
+            where[name], n_registers = f"r{n_registers}", n_registers + 1
+        body.append(f"    {_OPS[op]}({operands[0]}, {operands[1]}, {where[name]})")
+    for k, (ref, negative) in enumerate(outputs):
+        if direct.get(ref) == f"o{k}":
+            continue
+        if not ref.startswith(("t", "x")):
+            body.append(f"    o{k}.fill({'-' if negative else ''}{ref})")
+        elif negative:
+            body.append(f"    negative({where[ref]}, o{k})")
+        else:
+            body.append(f"    copyto(o{k}, {where[ref]})")
+    registers = [f"r{i}" for i in range(n_registers)]
+    args = [f"x{i}" for i in range(n_inputs)] + registers + [f"o{k}" for k in range(len(outputs))]
+    return f"def kernel({', '.join(args)}):\n" + "\n".join(body or ["    pass"]) + "\n", n_registers
+
+
+def trace(function, n_inputs: int) -> Kernel:  # noqa: ANN001
+    """Record ``function(*inputs) -> sequence of components`` as a :class:`Kernel`."""
+    tape = _Tape()
+    outputs = list(function(*(Symbol(tape, f"x{i}") for i in range(n_inputs))))
+    return Kernel(tape, n_inputs, outputs)
+
+
+def cos_sin_rows(angles: NDArray[np.float64], rows: NDArray[np.float64]) -> None:
+    """``cos`` of ``angles`` ``(k, m)`` into ``rows[:k]``, ``sin`` into ``rows[k:]``, through
+    the tangent half-angle ``t = tan(θ/2)``, ``u = 1 + t²``: ``cos θ = 2/u − 1``,
+    ``sin θ = 2t/u``.  One vectorized ``tan`` instead of numpy's scalar-path ``cos`` and
+    ``sin`` (about twice as fast; errors of a few ulp)."""
+    k = angles.shape[0]
+    cos, sin = rows[:k], rows[k:]
+    np.multiply(angles, 0.5, sin)
+    np.tan(sin, sin)
+    np.multiply(sin, sin, cos)
+    np.add(cos, 1.0, cos)
+    np.divide(sin, cos, sin)
+    np.add(sin, sin, sin)
+    np.divide(2.0, cos, cos)
+    np.subtract(cos, 1.0, cos)
+
+
+def shifted_cos_sin(ct: Sequence[Component], st: Sequence[Component], offsets: Sequence[float]
+                    ) -> tuple[list[Component], list[Component]]:
+    """``cos`` and ``sin`` of ``q_i + offset_i`` from those of ``q_i``: the angle-sum identities
+    with the constants folded, so an offset of a multiple of pi/2 costs nothing."""
+    co = [exact(math.cos(o)) for o in offsets]
+    so = [exact(math.sin(o)) for o in offsets]
+    return ([sub(mul(co[i], ct[i]), mul(so[i], st[i])) for i in range(len(offsets))],
+            [add(mul(co[i], st[i]), mul(so[i], ct[i])) for i in range(len(offsets))])

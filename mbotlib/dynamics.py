@@ -35,7 +35,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import _components as _c
 from ._components import Component, Vec
 from .data import load_table, scalar, table_5_1
-from .kinematics import MDHModel, jacobian, mbot
+from .kinematics import MDHModel, jacobian, joint_vectors, mbot, one_joint_vector
 from .transforms import rot_x, rot_z
 
 Array = NDArray[np.float64]
@@ -96,6 +96,7 @@ def _newton_euler(ct: Sequence[Component], st: Sequence[Component], qd: Sequence
                   gravity: bool) -> list[Component]:
     """Craig's iterative Newton–Euler [13] on components (arrays, floats or traced), with
     ``{}^{i-1}R_i = R_x(alpha_{i-1}) R_z(theta_i)`` applied in closed form."""
+    ct, st = _c.shifted_cos_sin(ct, st, kin.offset)
     ca = [_c.exact(math.cos(x)) for x in kin.alpha]
     sa = [_c.exact(math.sin(x)) for x in kin.alpha]
     offsets = [(float(kin.a[i]), _c.exact(-sa[i] * kin.d[i]), _c.exact(ca[i] * kin.d[i]))
@@ -150,8 +151,8 @@ def _newton_euler(ct: Sequence[Component], st: Sequence[Component], qd: Sequence
 
 
 @cache
-def _rnea_kernel(kin: MDHModel, links: LinkInertia, gravity: bool):  # noqa: ANN202
-    """Traced kernel ``(c_1..6, s_1..6, qd_1..6, qdd_1..6) -> tau_1..6``."""
+def _rnea_kernel(kin: MDHModel, links: LinkInertia, gravity: bool) -> _c.Kernel:
+    """Traced kernel ``(cos q_1..6, sin q_1..6, qd_1..6, qdd_1..6) -> tau_1..6``."""
     return _c.trace(lambda *x: _newton_euler(x[0:6], x[6:12], x[12:18], x[18:24], kin, links,
                                              gravity), 24)
 
@@ -160,27 +161,27 @@ def rnea(q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, kin: MDHModel | None = Non
          links: LinkInertia | None = None, *, gravity: bool = True) -> Array:
     """Joint torques by the iterative Newton–Euler algorithm of Craig [13] (§2.8.2), batched.
 
-    Returns the ``M q̈ + C q̇ + G`` part of Eq. (36) for ``(6,)`` or ``(N, 6)`` inputs;
-    ``gravity=False`` drops ``G``.  Friction and end-effector wrenches are added by
-    :func:`inverse_dynamics`.
+    Returns the ``M q̈ + C q̇ + G`` part of Eq. (36) for ``(6,)`` or ``(N, 6)`` inputs
+    (broadcast against each other); ``gravity=False`` drops ``G``.  Friction and
+    end-effector wrenches are added by :func:`inverse_dynamics`.
     """
-    kin = kin or mbot()
-    links = links or mbot_inertia()
-    q, qd, qdd = (np.asarray(x, dtype=float) for x in (q, qd, qdd))
-    shape = np.broadcast_shapes(q.shape, qd.shape, qdd.shape)
-    if shape[-1:] != (6,):
-        raise ValueError(f"q, qd, qdd must have shape (6,) or (N, 6), got {shape}")
-    kernel = _rnea_kernel(kin, links, gravity)
-    if shape == (6,):
-        theta = (q + kin.offset).tolist()
-        tau = kernel(*map(math.cos, theta), *map(math.sin, theta), *qd.tolist(), *qdd.tolist())
-        return np.array(tau, dtype=float)
-    q, qd, qdd = (np.ascontiguousarray(np.broadcast_to(x, shape).reshape(-1, 6).T)
-                  for x in (q, qd, qdd))
-    ct, st = _c.cos_sin(q + kin.offset[:, None])
-    tau = kernel(*ct, *st, *qd, *qdd)
-    n = q.shape[1]
-    return np.stack([_c.dense(t, n) for t in tau], axis=1).reshape(shape)
+    kernel = _rnea_kernel(kin or mbot(), links or mbot_inertia(), gravity)
+    one = [one_joint_vector(x, name) for x, name in ((q, "q"), (qd, "qd"), (qdd, "qdd"))]
+    if None not in one:
+        return np.array(kernel.scalar(*map(math.cos, one[0]), *map(math.sin, one[0]),
+                                      *one[1], *one[2]))
+    checked = [joint_vectors(x, name) for x, name in ((q, "q"), (qd, "qd"), (qdd, "qdd"))]
+    shape = np.broadcast_shapes(*(leading for _, leading in checked))
+    q, qd, qdd = (np.broadcast_to(batch.reshape(leading + (6,)), shape + (6,)).reshape(-1, 6)
+                  for batch, leading in checked)
+    out = np.empty((q.shape[0], 6))
+
+    def prepare(start: int, stop: int, work: Array) -> list[Array]:
+        _c.cos_sin_rows(q[start:stop].T, work[:12])
+        return [*work[:12], *qd[start:stop].T, *qdd[start:stop].T]
+
+    kernel.batch(q.shape[0], prepare, list(out.T))
+    return out.reshape(shape + (6,))
 
 
 def gravity_torque(q: ArrayLike, kin: MDHModel | None = None,

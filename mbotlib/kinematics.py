@@ -104,22 +104,45 @@ def link_transform(alpha: float, a: float, d: float, theta: ArrayLike) -> Array:
     return out
 
 
-def _as_batch(q: ArrayLike) -> tuple[Array, tuple[int, ...]]:
-    q = np.asarray(q, dtype=float)
+def joint_vectors(q: ArrayLike, name: str = "q") -> tuple[Array, tuple[int, ...]]:
+    """``q`` ``(..., 6)`` as an ``(N, 6)`` float batch and its leading shape.
+
+    Raises ``TypeError`` for values that are not numbers (numeric strings included) and
+    ``ValueError`` for another shape, NaN or inf.
+    """
+    q = np.asarray(q)
+    if q.dtype.kind not in "iuf":
+        raise TypeError(f"{name} must hold numbers, got {q.dtype} values")
     if q.shape[-1:] != (N_JOINTS,):
-        raise ValueError(f"q must have shape (6,) or (N, 6), got {q.shape}")
-    return q.reshape(-1, N_JOINTS), q.shape[:-1]
+        raise ValueError(f"{name} must have shape (6,) or (N, 6), got {q.shape}")
+    batch = q.reshape(-1, N_JOINTS).astype(float, copy=False)
+    if not np.isfinite(batch).all():
+        raise ValueError(f"{name} contains NaN or inf")
+    return batch, q.shape[:-1]
+
+
+def one_joint_vector(q: ArrayLike, name: str = "q") -> list[float] | None:
+    """A single joint vector ``(6,)`` as a list of floats (for the scalar kernels), or None
+    for a batch; checked as :func:`joint_vectors` does, with a fast path for float arrays."""
+    if type(q) is np.ndarray and q.shape == (N_JOINTS,) and q.dtype == np.float64:
+        values = q.tolist()
+        if all(map(math.isfinite, values)):
+            return values
+    batch, shape = joint_vectors(q, name)
+    return batch[0].tolist() if shape == () else None
 
 
 def _frames(ct: Sequence[Component], st: Sequence[Component], model: MDHModel
             ) -> tuple[list[Vec], list[Vec], tuple[Vec, Vec, Vec]]:
-    """Frames {1}..{6} along the chain of Eq. (3), as components (arrays, floats or traced).
+    """Frames {1}..{6} along the chain of Eq. (3), as components (floats or traced), from
+    the ``cos`` and ``sin`` of ``q``.
 
     Returns the z axis and origin of every frame and the three columns of ``{}^0R_6``.  The
     columns are updated in place of a 4×4 product: with ``u = cα r1 + sα r2``,
     ``r0' = cθ r0 + sθ u``, ``r1' = cθ u − sθ r0``, ``r2' = cα r2 − sα r1``, and
     ``p' = p + a r0 + d r2'`` (Eq. (2)).
     """
+    ct, st = _c.shifted_cos_sin(ct, st, model.offset)
     r0: Vec = (1.0, 0.0, 0.0)
     r1: Vec = (0.0, 1.0, 0.0)
     r2: Vec = (0.0, 0.0, 1.0)
@@ -139,8 +162,8 @@ def _frames(ct: Sequence[Component], st: Sequence[Component], model: MDHModel
 
 
 @cache
-def _fkine_kernel(model: MDHModel, tool: bool):  # noqa: ANN202
-    """Traced kernel ``(c_1..c_6, s_1..s_6) -> 12 components`` (R columns, then p) of Eq. (3)."""
+def _fkine_kernel(model: MDHModel, tool: bool) -> _c.Kernel:
+    """Traced kernel ``(cos q_1..6, sin q_1..6) -> {}^0T_6`` rows 0-2 of Eq. (3), row-major."""
     rt = [[_c.exact(v) for v in row] for row in model.tool[:3, :3]]
     tt = [_c.exact(v) for v in model.tool[:3, 3]]
 
@@ -151,51 +174,55 @@ def _fkine_kernel(model: MDHModel, tool: bool):  # noqa: ANN202
             position = _c.vadd(position, *(_c.scale(tt[j], columns[j]) for j in range(3)))
             columns = tuple(_c.vadd(*(_c.scale(rt[j][k], columns[j]) for j in range(3)))
                             for k in range(3))
-        return [value for vec in (*columns, position) for value in vec]
+        return [(*columns, position)[j][i] for i in range(3) for j in range(4)]
 
     return _c.trace(components, 2 * N_JOINTS)
 
 
 @cache
-def _jacobian_kernel(model: MDHModel):  # noqa: ANN202
-    """Traced kernel ``(c_1..c_6, s_1..s_6) -> 36 components``, column by column."""
+def _jacobian_kernel(model: MDHModel) -> _c.Kernel:
+    """Traced kernel ``(cos q_1..6, sin q_1..6) -> 36 entries`` of the Jacobian, row-major."""
     def components(*cs: Component) -> list[Component]:
         z_axes, origins, _ = _frames(cs[:N_JOINTS], cs[N_JOINTS:], model)
-        return [value for z, p in zip(z_axes, origins, strict=True)
-                for value in (*_c.cross(z, _c.vsub(origins[-1], p)), *z)]
+        columns = [(*_c.cross(z, _c.vsub(origins[-1], p)), *z)
+                   for z, p in zip(z_axes, origins, strict=True)]
+        return [columns[j][i] for i in range(6) for j in range(N_JOINTS)]
 
     return _c.trace(components, 2 * N_JOINTS)
 
 
-def _joint_trig(q: Array, shape: tuple[int, ...], model: MDHModel) -> list[Component]:
-    """``cos`` then ``sin`` of ``q + offset``: floats for one pose, ``(N,)`` rows for a batch."""
-    if shape == ():
-        theta = (q[0] + model.offset).tolist()
-        return [math.cos(t) for t in theta] + [math.sin(t) for t in theta]
-    ct, st = _c.cos_sin(np.ascontiguousarray((q + model.offset).T))
-    return [*ct, *st]
+def _run(kernel: _c.Kernel, q: ArrayLike, rows: int, cols: int, fill_row: bool) -> Array:
+    """``kernel`` on one joint vector (plain Python) or a batch (in chunks), its outputs
+    arranged as ``(..., rows, cols)``; ``fill_row`` appends the homogeneous row ``[0 0 0 1]``."""
+    one = one_joint_vector(q)
+    if one is not None:
+        values = kernel.scalar(*map(math.cos, one), *map(math.sin, one))
+        if fill_row:
+            return np.array(values + _HOMOGENEOUS_ROW).reshape(rows + 1, cols)
+        return np.array(values).reshape(rows, cols)
+    batch, shape = joint_vectors(q)
+    out = np.empty((batch.shape[0], rows + fill_row, cols))
+    if fill_row:
+        out[:, rows] = _HOMOGENEOUS_ROW
+
+    def prepare(start: int, stop: int, work: Array) -> Array:
+        _c.cos_sin_rows(batch[start:stop].T, work)
+        return work
+
+    kernel.batch(batch.shape[0], prepare, [out[:, i, j] for i in range(rows) for j in range(cols)])
+    return out.reshape(shape + out.shape[1:])
 
 
-def _assemble(values: Sequence[Component], n: int, rows: int, cols: int) -> Array:
-    """Column-major components (``cols`` columns of ``rows``) into ``(n, rows, cols)``."""
-    out = np.empty((n, rows, cols))
-    for index, value in enumerate(values):
-        out[:, index % rows, index // rows] = value
-    return out
+_HOMOGENEOUS_ROW = (0.0, 0.0, 0.0, 1.0)
 
 
 def fkine(q: ArrayLike, model: MDHModel | None = None, *, tool: bool = False) -> Array:
     """Forward kinematics ``{}^0T_6`` of Eq. (3)–(4) (or ``{}^0T_T`` with ``tool=True``).
 
     ``q`` ``(6,)`` or ``(N, 6)`` in rad; returns ``(4, 4)`` or ``(N, 4, 4)`` in metres.
+    Non-numeric ``q`` raises ``TypeError``; NaN or inf raises ``ValueError``.
     """
-    model = model or mbot()
-    batch, shape = _as_batch(q)
-    values = _fkine_kernel(model, tool)(*_joint_trig(batch, shape, model))
-    out = np.zeros((batch.shape[0], 4, 4))
-    out[:, :3, :] = _assemble(values, batch.shape[0], 3, 4)
-    out[:, 3, 3] = 1.0
-    return out.reshape(shape + (4, 4))
+    return _run(_fkine_kernel(model or mbot(), tool), q, 3, 4, True)
 
 
 def link_frames(q: ArrayLike, model: MDHModel | None = None) -> Array:
@@ -206,7 +233,7 @@ def link_frames(q: ArrayLike, model: MDHModel | None = None) -> Array:
     metres, frame 0 the identity and frame 6 equal to :func:`fkine`.
     """
     model = model or mbot()
-    batch, shape = _as_batch(q)
+    batch, shape = joint_vectors(q)
     theta = batch + model.offset
     out = np.empty((batch.shape[0], N_JOINTS + 1, 4, 4))
     out[:, 0] = np.eye(4)
@@ -229,10 +256,7 @@ def jacobian(q: ArrayLike, model: MDHModel | None = None) -> Array:
     Column ``i`` is ``[z_i × (p_6 − p_i); z_i]`` (§2.7).  The tool of §2.2 is a pure
     rotation, so the wrist and tool points coincide.  Returns ``(6, 6)`` or ``(N, 6, 6)``.
     """
-    model = model or mbot()
-    batch, shape = _as_batch(q)
-    values = _jacobian_kernel(model)(*_joint_trig(batch, shape, model))
-    return _assemble(values, batch.shape[0], 6, N_JOINTS).reshape(shape + (6, N_JOINTS))
+    return _run(_jacobian_kernel(model or mbot()), q, 6, N_JOINTS, False)
 
 
 def manipulability(q: ArrayLike, model: MDHModel | None = None) -> Array | float:
