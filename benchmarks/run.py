@@ -1,118 +1,156 @@
 #!/usr/bin/env python3
 """Per-pose timings of mbotlib against pinocchio, measured side by side in one run.
 
-    .venv/bin/python benchmarks/run.py            # full run (N = 1 and N = 10,000)
-    .venv/bin/python benchmarks/run.py --quick    # a smoke run with few repeats
+    .venv/bin/python benchmarks/run.py            # full run; exits 1 when a target is missed
+    .venv/bin/python benchmarks/run.py --quick    # a smoke run: few repeats, no verdict
 
-Pinocchio is called the way a Python user batches it: a loop over poses, each call to
-``forwardKinematics`` + ``updateFramePlacement``, ``computeFrameJacobian`` or ``rnea``.
-mbotlib is called once on the whole ``(N, 6)`` batch (and on one pose for N = 1).
-Every figure is the best of several repeats (per pose, in microseconds); a ratio above 1
-means mbotlib is faster.  The allocator is tuned first, as the notebooks do (see
-``mbotlib.runtime``); pinocchio's calls allocate nothing, so the setting only helps mbotlib.
+Pinocchio is called the way a Python user batches it: a loop over poses, each call giving the
+same result as mbotlib's (the tool pose as a 4×4 array from ``forwardKinematics`` +
+``updateFramePlacement``, ``computeFrameJacobian``, ``rnea``).  mbotlib is called once on the
+``(N, 6)`` batch, and on a ``(6,)`` vector for N = 1.  Each figure is the best of several
+repeats, per pose, in microseconds, mbotlib and pinocchio taking turns; a ratio above 1 means
+mbotlib is faster.
+
+The headline column is mbotlib as a user's script gets it: this process only imports it.  The
+second column repeats the run in a fresh process that first calls the opt-in
+``mbotlib.runtime.tune_allocator()`` (a process-wide glibc setting), against that process's
+own pinocchio timings.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
+import subprocess
 import sys
+import time
 import timeit
 
 import numpy as np
-import pinocchio as pin
 
-from mbotlib import dynamics, kinematics
-from mbotlib.runtime import tune_allocator
-
-TARGETS = {  # task -> (what, bound)
-    "fkine": ("ratio vs pinocchio at N = 10,000", 3.0),
-    "jacobian": ("ratio vs pinocchio at N = 10,000", 2.0),
-    "rnea": ("ratio vs pinocchio at N = 10,000", 2.0),
-    "ikine (8 branches)": ("us per pose at N = 10,000", 1.0),
-    "ikine, one pose": ("us per pose at N = 1", 20.0),
+SIZES = (1, 10, 100, 1_000, 10_000)
+#: (task, N) -> ("ratio", lower bound on pinocchio time / ours) or ("us", upper bound per pose)
+TARGETS = {
+    ("fkine", 10_000): ("ratio", 4.0), ("jacobian", 10_000): ("ratio", 3.0),
+    ("rnea", 10_000): ("ratio", 3.0), ("ikine (8 branches)", 10_000): ("us", 0.7),
+    ("fkine", 1): ("ratio", 1.0), ("jacobian", 1): ("ratio", 1.0), ("rnea", 1): ("ratio", 1.0),
+    ("ikine (8 branches)", 1): ("us", 10.0),
 }
 
 
-def best_per_pose(function, n: int, repeats: int, number: int) -> float:
-    """Best time per pose [us] of ``function()`` over ``repeats`` runs of ``number`` calls."""
-    return min(timeit.repeat(function, repeat=repeats, number=number)) / number / n * 1e6
+def measure(quick: bool) -> list[dict]:
+    """Time every task at every batch size in this process."""
+    import pinocchio as pin
 
+    from mbotlib import dynamics, kinematics
 
-def main(argv: list[str]) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true", help="few repeats (a smoke run)")
-    args = parser.parse_args(argv)
-    print(f"glibc allocator tuned (mbotlib.runtime.tune_allocator): {tune_allocator()}")
-    repeats, batch_number = (2, 1) if args.quick else (7, 3)
-    n = 10_000
     rng = np.random.default_rng(0)
-    q = rng.uniform(-np.pi, np.pi, (n, 6))
-    qd, qdd = rng.uniform(-2, 2, (2, n, 6))
+    q = rng.uniform(-np.pi, np.pi, (SIZES[-1], 6))
+    qd, qdd = rng.uniform(-2, 2, (2, SIZES[-1], 6))
     poses = kinematics.fkine(q)
-
     model = dynamics.pinocchio_model()
     data = model.createData()
     tool = model.getFrameId("tool")
 
     def pin_fk(qs):
-        for x in qs:
-            pin.forwardKinematics(model, data, x)
-            pin.updateFramePlacement(model, data, tool)
+        return [(pin.forwardKinematics(model, data, x),
+                 pin.updateFramePlacement(model, data, tool).homogeneous) for x in qs]
 
     def pin_jacobian(qs):
-        for x in qs:
-            pin.computeFrameJacobian(model, data, x, tool, pin.LOCAL_WORLD_ALIGNED)
+        return [pin.computeFrameJacobian(model, data, x, tool, pin.LOCAL_WORLD_ALIGNED)
+                for x in qs]
 
     def pin_rnea(qs, qds, qdds):
-        for a, b, c in zip(qs, qds, qdds, strict=True):
-            pin.rnea(model, data, a, b, c)
-
-    def cases(size: int) -> dict:
-        """The timed calls for one batch size: mbotlib once on the batch, pinocchio in a loop."""
-        sl = slice(0, size)
-        if size == 1:
-            return {
-                "fkine": (lambda: kinematics.fkine(q[0], tool=True), lambda: pin_fk(q[sl])),
-                "jacobian": (lambda: kinematics.jacobian(q[0]), lambda: pin_jacobian(q[sl])),
-                "rnea": (lambda: dynamics.rnea(q[0], qd[0], qdd[0]),
-                         lambda: pin_rnea(q[sl], qd[sl], qdd[sl])),
-                "ikine, one pose": (lambda: kinematics.ikine(poses[0]), None),
-            }
-        return {
-            "fkine": (lambda: kinematics.fkine(q[sl], tool=True), lambda: pin_fk(q[sl])),
-            "jacobian": (lambda: kinematics.jacobian(q[sl]), lambda: pin_jacobian(q[sl])),
-            "rnea": (lambda: dynamics.rnea(q[sl], qd[sl], qdd[sl]),
-                     lambda: pin_rnea(q[sl], qd[sl], qdd[sl])),
-            "ikine (8 branches)": (lambda: kinematics.ikine(poses[sl]), None),
-        }
+        return [pin.rnea(model, data, a, b, c) for a, b, c in zip(qs, qds, qdds, strict=True)]
 
     rows = []
-    for size in (1, n):
-        number = 2000 if size == 1 else batch_number
-        for task, (ours, reference) in cases(size).items():
-            t_ours = best_per_pose(ours, size, repeats, number)
-            t_ref = (best_per_pose(reference, size, repeats, max(1, number // 4))
-                     if reference else None)
-            rows.append((task, size, t_ours, t_ref))
+    for n in SIZES:
+        one = n == 1
+        x, xd, xdd, t = (q[0], qd[0], qdd[0], poses[0]) if one else (q[:n], qd[:n], qdd[:n],
+                                                                    poses[:n])
+        cases = {
+            "fkine": (lambda: kinematics.fkine(x, tool=True), lambda: pin_fk(q[:n])),
+            "jacobian": (lambda: kinematics.jacobian(x), lambda: pin_jacobian(q[:n])),
+            "rnea": (lambda: dynamics.rnea(x, xd, xdd),
+                     lambda: pin_rnea(q[:n], qd[:n], qdd[:n])),
+            "ikine (8 branches)": (lambda: kinematics.ikine(t), None),
+        }
+        for task, (ours, reference) in cases.items():
+            t_ours, t_ref = best_per_pose(ours, reference, n, quick)
+            rows.append({"task": task, "n": n, "ours": t_ours, "pinocchio": t_ref})
+    return rows
 
-    print(f"{'task':<20} {'N':>6} {'mbotlib [us/pose]':>18} {'pinocchio [us/pose]':>20} "
-          f"{'ratio':>7}  target")
-    failed = []
-    for task, size, t_ours, t_ref in rows:
-        ratio = t_ref / t_ours if t_ref else None
-        target = ""
-        if task in TARGETS and (size == n or task == "ikine, one pose"):
-            what, bound = TARGETS[task]
-            met = (ratio >= bound) if what.startswith("ratio") else (t_ours <= bound)
-            relation = ">=" if what.startswith("ratio") else "<="
-            target = f"{'met' if met else 'MISSED'} ({what} {relation} {bound:g})"
-            if not met:
-                failed.append(task)
-        print(f"{task:<20} {size:>6} {t_ours:>18.3f} {t_ref if t_ref else float('nan'):>20.3f} "
-              f"{ratio if ratio else float('nan'):>7.2f}  {target}")
-    if failed:
-        print("targets missed:", ", ".join(failed))
+
+def best_per_pose(ours, reference, n: int, quick: bool) -> tuple[float, float | None]:
+    """Best time per pose [us] of each function, the two timed in turns."""
+    budget = 0.002 if quick else 0.02          # seconds per timed repeat
+    repeats = 2 if quick else 9
+    ours()
+    number = max(1, int(budget / max(timeit.timeit(ours, number=1, timer=time.process_time), 1e-7)))
+    best_ours, best_ref = np.inf, np.inf
+    for _ in range(repeats):
+        best_ours = min(best_ours, timeit.timeit(ours, number=number, timer=time.process_time) / number)
+        if reference is not None:
+            best_ref = min(best_ref, timeit.timeit(reference, number=number, timer=time.process_time) / number)
+    scale = 1e6 / n
+    return best_ours * scale, (best_ref * scale if reference is not None else None)
+
+
+def tuned_rows(quick: bool) -> list[dict]:
+    """The same run in a fresh process with the allocator setting."""
+    command = [sys.executable, __file__, "--tuned-child"] + (["--quick"] if quick else [])
+    result = subprocess.run(command, capture_output=True, text=True, check=True)
+    return json.loads(result.stdout)
+
+
+def verdict(row: dict) -> str:
+    kind, bound = TARGETS.get((row["task"], row["n"]), (None, None))
+    if kind is None:
+        return ""
+    if kind == "ratio":
+        met = row["pinocchio"] / row["ours"] >= bound
+        return f"{'met' if met else 'MISSED'} (ratio >= {bound:g})"
+    return f"{'met' if row['ours'] <= bound else 'MISSED'} (<= {bound:g} us/pose)"
+
+
+def report(plain: list[dict], tuned: list[dict], judge: bool) -> int:
+    print(f"{'task':<19} {'N':>6} {'pinocchio':>10} {'mbotlib':>9} {'ratio':>6}   "
+          f"{'tuned':>9} {'ratio':>6}   target (plain mbotlib)")
+    print(f"{'':<19} {'':>6} {'[us/pose]':>10} {'[us/pose]':>9} {'':>6}   {'[us/pose]':>9}")
+    missed = []
+    for row, alt in zip(plain, tuned, strict=True):
+        ratio = f"{row['pinocchio'] / row['ours']:6.2f}" if row["pinocchio"] else f"{'':>6}"
+        alt_ratio = f"{alt['pinocchio'] / alt['ours']:6.2f}" if alt["pinocchio"] else f"{'':>6}"
+        ref = f"{row['pinocchio']:10.3f}" if row["pinocchio"] else f"{'-':>10}"
+        target = verdict(row) if judge else ""
+        if "MISSED" in target:
+            missed.append(f"{row['task']} at N = {row['n']}")
+        print(f"{row['task']:<19} {row['n']:>6} {ref} {row['ours']:9.3f} {ratio}   "
+              f"{alt['ours']:9.3f} {alt_ratio}   {target}")
+    if not judge:
+        print("quick run: timings are indicative only, targets not judged")
+    elif missed:
+        print("targets missed:", "; ".join(missed))
+        return 1
+    else:
+        print("all targets met")
     return 0
+
+
+def main(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="few repeats, no verdict")
+    parser.add_argument("--tuned-child", action="store_true", help=argparse.SUPPRESS)
+    args = parser.parse_args(argv)
+    if args.tuned_child:
+        from mbotlib.runtime import tune_allocator
+
+        if not tune_allocator():
+            raise SystemExit("tune_allocator had no effect (not glibc)")
+        json.dump(measure(args.quick), sys.stdout)
+        return 0
+    plain = measure(args.quick)
+    return report(plain, tuned_rows(args.quick), judge=not args.quick)
 
 
 if __name__ == "__main__":

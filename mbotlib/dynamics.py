@@ -168,8 +168,8 @@ def rnea(q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, kin: MDHModel | None = Non
     kernel = _rnea_kernel(kin or mbot(), links or mbot_inertia(), gravity)
     one = [one_joint_vector(x, name) for x, name in ((q, "q"), (qd, "qd"), (qdd, "qdd"))]
     if None not in one:
-        return np.array(kernel.scalar(*map(math.cos, one[0]), *map(math.sin, one[0]),
-                                      *one[1], *one[2]))
+        return np.fromiter(kernel.scalar(*map(math.cos, one[0]), *map(math.sin, one[0]),
+                                         *one[1], *one[2]), float, 6)
     checked = [joint_vectors(x, name) for x, name in ((q, "q"), (qd, "qd"), (qdd, "qdd"))]
     shape = np.broadcast_shapes(*(leading for _, leading in checked))
     q, qd, qdd = (np.broadcast_to(batch.reshape(leading + (6,)), shape + (6,)).reshape(-1, 6)

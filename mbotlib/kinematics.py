@@ -19,7 +19,6 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cache
-from itertools import chain
 from typing import Any
 
 import numpy as np
@@ -28,7 +27,8 @@ from numpy.typing import ArrayLike, NDArray
 from . import _components as _c
 from ._components import Component, Vec
 from .data import load_table, scalar
-from .transforms import rot_x, rp_to_trans, trans_inv, wrap_angle
+from . import _ikine
+from .transforms import is_rigid_transform, rot_x, rp_to_trans, trans_inv, wrap_angle
 
 Array = NDArray[np.float64]
 N_JOINTS = 6
@@ -198,8 +198,9 @@ def _run(kernel: _c.Kernel, q: ArrayLike, rows: int, cols: int, fill_row: bool) 
     if one is not None:
         values = kernel.scalar(*map(math.cos, one), *map(math.sin, one))
         if fill_row:
-            return np.array(values + _HOMOGENEOUS_ROW).reshape(rows + 1, cols)
-        return np.array(values).reshape(rows, cols)
+            return np.fromiter(values + _HOMOGENEOUS_ROW, float, (rows + 1) * cols).reshape(
+                rows + 1, cols)
+        return np.fromiter(values, float, rows * cols).reshape(rows, cols)
     batch, shape = joint_vectors(q)
     out = np.empty((batch.shape[0], rows + fill_row, cols))
     if fill_row:
@@ -285,30 +286,19 @@ def _check_ik_structure(model: MDHModel) -> None:
 _RIGID_ATOL = 1e-6
 
 
-def _rigid_error(rotation: Array) -> Array:
-    """Largest deviation from orthonormality per rotation ``(n, 3, 3)`` (inf if det < 0)."""
-    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = np.ascontiguousarray(
-        rotation.transpose(1, 2, 0))
-    gram = ((r00 * r00 + r10 * r10 + r20 * r20 - 1.0), (r01 * r01 + r11 * r11 + r21 * r21 - 1.0),
-            (r02 * r02 + r12 * r12 + r22 * r22 - 1.0), (r00 * r01 + r10 * r11 + r20 * r21),
-            (r00 * r02 + r10 * r12 + r20 * r22), (r01 * r02 + r11 * r12 + r21 * r22))
-    error = np.maximum.reduce([np.abs(g) for g in gram])
-    det = (r00 * (r11 * r22 - r12 * r21) - r01 * (r10 * r22 - r12 * r20)
-           + r02 * (r10 * r21 - r11 * r20))
-    return np.where(det > 0, error, np.inf)
-
-
 def _as_transforms(pose: ArrayLike, tool: bool, model: MDHModel) -> tuple[Array, tuple[int, ...]]:
-    pose = np.asarray(pose, dtype=float)
+    pose = np.asarray(pose)
+    if pose.dtype.kind not in "iuf":
+        raise TypeError(f"pose must hold numbers, got {pose.dtype} values")
     if pose.shape[-2:] != (4, 4):
         raise ValueError(f"pose must have shape (4, 4) or (N, 4, 4), got {pose.shape}")
-    batch = pose.reshape(-1, 4, 4)
+    batch = pose.reshape(-1, 4, 4).astype(float, copy=False)
     if not np.isfinite(batch).all():
         raise ValueError("pose contains NaN or inf")
-    bad = np.flatnonzero(_rigid_error(batch[:, :3, :3]) > _RIGID_ATOL)
+    bad = np.flatnonzero(~is_rigid_transform(batch, _RIGID_ATOL))
     if bad.size:
         raise ValueError(f"pose(s) {bad[:10].tolist()} are not rigid transforms "
-                         "(rotation part not orthonormal with det +1)")
+                         "(rotation part not orthonormal with det +1, or bottom row not 0 0 0 1)")
     if tool:
         batch = batch @ trans_inv(model.tool)
     return batch, pose.shape[:-2]
@@ -324,149 +314,20 @@ def ikine(pose: ArrayLike, model: MDHModel | None = None, *, tool: bool = False)
     Eq. (24).  A branch that does not exist is NaN; so is a branch at a singularity
     (``sin theta_4 = 0`` or ``cos theta_2 = 0``), where the solutions are not isolated.
     An unreachable pose (``|c_4| > 1`` in Eq. (10)) is all-NaN.  Malformed poses (wrong
-    shape, NaN, a rotation part that is not a rotation) raise ``ValueError``.
+    shape, NaN, a matrix that is not a rigid transform) raise ``ValueError``, non-numeric
+    ones ``TypeError``.
     """
     model = model or mbot()
     _check_ik_structure(model)
-    if np.shape(pose) == (4, 4) and not tool:
-        return _ikine_one(_one_transform(pose), model.a3, model.d5)
+    if type(pose) is np.ndarray and pose.shape == (4, 4) and pose.dtype == np.float64 \
+            and not tool:
+        rows = pose.tolist()
+        if is_rigid_transform(rows, _RIGID_ATOL):    # else the checks below say what is wrong
+            return _ikine.solve_one(rows, model.a3, model.d5)
     batch, shape = _as_transforms(pose, tool, model)
     if shape == ():
-        return _ikine_one(batch[0].tolist(), model.a3, model.d5)
-    return _ikine_batch(batch, model.a3, model.d5).reshape(shape + (N_BRANCHES, N_JOINTS))
-
-
-_SINGULAR = 1e-10
-_NAN_ROW = (math.nan,) * N_JOINTS
-_SIGNS = np.array([1.0, -1.0])
-
-
-def _ikine_batch(t06: Array, a3: float, d5: float) -> Array:
-    n = t06.shape[0]
-    # Components as contiguous (n,) vectors: m[i][j] is element (i, j) of every pose.
-    m = np.ascontiguousarray(t06[:, :3, :].transpose(1, 2, 0))
-    (r00, r01, r02, x), (r10, r11, r12, y), (r20, r21, r22, z) = m
-    # Eq. (5)-(7): the base origin seen from frame 6, {}^6P = -R^T p.
-    px = -(r00 * x + r10 * y + r20 * z)
-    py = -(r01 * x + r11 * y + r21 * z)
-    pz = -(r02 * x + r12 * y + r22 * z)
-    # Eq. (9)-(12): theta_4 from the shoulder-wrist distance; axis 1 is the sign of s4.
-    c4 = (px * px + py * py + pz * pz - d5 * d5 - a3 * a3) / (2.0 * d5 * a3)
-    reach = np.abs(c4) <= 1.0 + 1e-12
-    c4 = np.clip(c4, -1.0, 1.0)[:, None, None]
-    s4 = np.sqrt(1.0 - c4 * c4) * _SIGNS[None, :, None]                    # (n, 2, 1)
-    # Eq. (13)-(15): theta_5, two roots (axis 2: asin, pi - asin).
-    with np.errstate(divide="ignore", invalid="ignore"):
-        s5 = pz[:, None, None] / (-a3 * s4)
-    valid = reach[:, None, None] & (np.abs(s4) > _SINGULAR) & (np.abs(s5) <= 1.0 + 1e-12)
-    s5 = np.clip(np.nan_to_num(s5), -1.0, 1.0)
-    c5 = np.sqrt(1.0 - s5 * s5) * _SIGNS[None, None, :]                     # (n, 2, 2)
-    # Eq. (16)-(21): theta_6 = atan2(Px, Py) - atan2(k2, k1).
-    theta6 = np.arctan2(px, py)[:, None, None] - np.arctan2(a3 * s4 * c5, d5 + a3 * c4)
-    theta6 = np.where(theta6 > np.pi, theta6 - 2 * np.pi,
-                      np.where(theta6 <= -np.pi, theta6 + 2 * np.pi, theta6))
-    c6, s6 = np.cos(theta6), np.sin(theta6)
-    # {}^0R_3 = {}^0R_6 ({}^3R_6)^T; only its third column and third row are needed, from
-    # the rows m0, m1, m2 of {}^3R_6 (functions of theta_4..6).
-    m20, m21, m22 = s4 * s6 - c4 * c5 * c6, s4 * c6 + s6 * c4 * c5, s5 * c4
-    col0 = r00[:, None, None] * m20 + r01[:, None, None] * m21 + r02[:, None, None] * m22
-    col1 = r10[:, None, None] * m20 + r11[:, None, None] * m21 + r12[:, None, None] * m22
-    r2 = r20[:, None, None], r21[:, None, None], r22[:, None, None]
-    s2 = r2[0] * m20 + r2[1] * m21 + r2[2] * m22
-    row0 = r2[0] * (-s4 * c5 * c6 - s6 * c4) + r2[1] * (s4 * s6 * c5 - c4 * c6) + r2[2] * (s4 * s5)
-    row1 = r2[0] * (s5 * c6) - r2[1] * (s5 * s6) + r2[2] * c5
-    # Eq. (22)-(26): theta_2 (two roots), then theta_1 and theta_3.
-    root = np.sqrt(col0 * col0 + col1 * col1)
-    valid = valid & (root > _SINGULAR)
-    # Negating both atan2 arguments adds pi; negating the second reflects about pi/2.
-    out = np.empty((N_JOINTS, n, 2, 2, 2))
-    theta1 = np.arctan2(-col1, -col0)
-    theta2 = np.arctan2(s2, root)
-    theta3 = np.arctan2(-row1, row0)
-    out[0, ..., 0], out[0, ..., 1] = theta1, _plus_pi(theta1)
-    out[1, ..., 0], out[1, ..., 1] = theta2, np.where(theta2 > 0, np.pi - theta2, -np.pi - theta2)
-    out[2, ..., 0], out[2, ..., 1] = theta3, _plus_pi(theta3)
-    theta5 = np.arctan2(s5[:, :, :1], c5[:, :, :1])
-    out[3] = np.arctan2(s4, c4)[..., None]
-    out[4, :, :, :1] = theta5[..., None]
-    out[4, :, :, 1:] = np.where(theta5 > 0, np.pi - theta5, -np.pi - theta5)[..., None]
-    out[5] = theta6[..., None]
-    out[:, ~valid] = np.nan
-    return np.moveaxis(out, 0, -1).reshape(n, N_BRANCHES, N_JOINTS)
-
-
-def _plus_pi(angle: Array) -> Array:
-    """``wrap(angle + pi)`` for angles in ``(-pi, pi]``."""
-    return np.where(angle > 0, angle - np.pi, angle + np.pi)
-
-
-def _one_transform(pose: ArrayLike) -> list[list[float]]:
-    """Validate one ``(4, 4)`` pose in plain Python (the scalar path's guard)."""
-    rows = np.asarray(pose, dtype=float).tolist()
-    if not all(map(math.isfinite, chain.from_iterable(rows))):
-        raise ValueError("pose contains NaN or inf")
-    (r00, r01, r02, _), (r10, r11, r12, _), (r20, r21, r22, _), _ = rows
-    error = max(abs(r00 * r00 + r10 * r10 + r20 * r20 - 1.0),
-                abs(r01 * r01 + r11 * r11 + r21 * r21 - 1.0),
-                abs(r02 * r02 + r12 * r12 + r22 * r22 - 1.0),
-                abs(r00 * r01 + r10 * r11 + r20 * r21),
-                abs(r00 * r02 + r10 * r12 + r20 * r22), abs(r01 * r02 + r11 * r12 + r21 * r22))
-    det = (r00 * (r11 * r22 - r12 * r21) - r01 * (r10 * r22 - r12 * r20)
-           + r02 * (r10 * r21 - r11 * r20))
-    if error > _RIGID_ATOL or det <= 0:
-        raise ValueError("pose is not a rigid transform "
-                         "(rotation part not orthonormal with det +1)")
-    return rows
-
-
-def _ikine_one(t06: list[list[float]], a3: float, d5: float) -> Array:
-    """Scalar path of :func:`_ikine_batch` for one pose (the same equations, in ``math``)."""
-    (r00, r01, r02, x), (r10, r11, r12, y), (r20, r21, r22, z) = t06[:3]
-    px = -(r00 * x + r10 * y + r20 * z)
-    py = -(r01 * x + r11 * y + r21 * z)
-    pz = -(r02 * x + r12 * y + r22 * z)
-    out: list[Any] = [_NAN_ROW] * N_BRANCHES
-    c4 = (px * px + py * py + pz * pz - d5 * d5 - a3 * a3) / (2.0 * d5 * a3)
-    if abs(c4) > 1.0 + 1e-12:
-        return np.array(out)
-    c4 = min(1.0, max(-1.0, c4))
-    atan2, sqrt = math.atan2, math.sqrt
-    base6 = atan2(px, py)
-    k1 = d5 + a3 * c4
-    for i4, s4 in enumerate((sqrt(1.0 - c4 * c4), -sqrt(1.0 - c4 * c4))):
-        if abs(s4) <= _SINGULAR:
-            continue
-        s5 = pz / (-a3 * s4)
-        if abs(s5) > 1.0 + 1e-12:
-            continue
-        s5 = min(1.0, max(-1.0, s5))
-        theta4 = atan2(s4, c4)
-        for i5, c5 in enumerate((sqrt(1.0 - s5 * s5), -sqrt(1.0 - s5 * s5))):
-            theta5 = atan2(s5, c5)
-            theta6 = _wrap(base6 - atan2(a3 * s4 * c5, k1))
-            c6, s6 = math.cos(theta6), math.sin(theta6)
-            m0 = (-s4 * c5 * c6 - s6 * c4, s4 * s6 * c5 - c4 * c6, s4 * s5)
-            m1 = (s5 * c6, -s5 * s6, c5)
-            m2 = (s4 * s6 - c4 * c5 * c6, s4 * c6 + s6 * c4 * c5, s5 * c4)
-            col0 = r00 * m2[0] + r01 * m2[1] + r02 * m2[2]
-            col1 = r10 * m2[0] + r11 * m2[1] + r12 * m2[2]
-            s2 = r20 * m2[0] + r21 * m2[1] + r22 * m2[2]
-            row0 = r20 * m0[0] + r21 * m0[1] + r22 * m0[2]
-            row1 = r20 * m1[0] + r21 * m1[1] + r22 * m1[2]
-            root = sqrt(col0 * col0 + col1 * col1)
-            if root <= _SINGULAR:
-                continue
-            for i2, c2 in enumerate((root, -root)):
-                sign = 1.0 if c2 > 0 else -1.0
-                branch = (atan2(-sign * col1, -sign * col0), atan2(s2, c2),
-                          atan2(-sign * row1, sign * row0), theta4, theta5, theta6)
-                out[4 * i4 + 2 * i5 + i2] = branch
-    return np.array(out)
-
-
-def _wrap(angle: float) -> float:
-    wrapped = math.remainder(angle, 2.0 * math.pi)
-    return math.pi if wrapped == -math.pi else wrapped
+        return _ikine.solve_one(batch[0].tolist(), model.a3, model.d5)
+    return _ikine.solve_batch(batch, model.a3, model.d5).reshape(shape + (N_BRANCHES, N_JOINTS))
 
 
 def wrist_position_reachable(points: ArrayLike, model: MDHModel | None = None, *,

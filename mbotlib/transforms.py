@@ -56,16 +56,33 @@ def trans_inv(transform: ArrayLike) -> Array:
     return rp_to_trans(rotation_t, position)
 
 
-def is_rigid_transform(transform: ArrayLike, atol: float = 1e-9) -> NDArray[np.bool_]:
-    """Whether each ``(4, 4)`` matrix is a proper rigid transform (orthonormal, det +1)."""
-    transform = np.asarray(transform, dtype=float)
-    rotation = transform[..., :3, :3]
-    gram = np.einsum("...ki,...kj->...ij", rotation, rotation)
-    orthonormal = np.all(np.abs(gram - np.eye(3)) <= atol, axis=(-1, -2))
-    proper = np.abs(np.linalg.det(rotation) - 1.0) <= atol
-    bottom = np.all(np.abs(transform[..., 3, :] - [0.0, 0.0, 0.0, 1.0]) <= atol, axis=-1)
-    finite = np.all(np.isfinite(transform), axis=(-1, -2))
-    return orthonormal & proper & bottom & finite
+def is_rigid_transform(transform: ArrayLike, atol: float = 1e-9) -> NDArray[np.bool_] | bool:
+    """Whether each ``(4, 4)`` matrix is a proper rigid transform: finite, rotation part
+    orthonormal with determinant +1, bottom row ``[0 0 0 1]``, all within ``atol``.
+
+    One matrix (an array, or nested lists as ``ndarray.tolist()`` gives) is checked on
+    plain floats and answers a ``bool``; a batch ``(..., 4, 4)`` is checked on arrays.
+    """
+    if type(transform) is not list:
+        transform = np.asarray(transform, dtype=float)
+        if transform.shape != (4, 4):
+            return _rigid(np.moveaxis(transform, (-2, -1), (0, 1)), atol,
+                          lambda r: np.maximum.reduce([np.abs(x) for x in r]))
+        transform = transform.tolist()
+    return bool(_rigid(transform, atol, lambda r: max(map(abs, r))))
+
+
+def _rigid(m, atol: float, largest) -> NDArray[np.bool_] | bool:  # noqa: ANN001
+    """:func:`is_rigid_transform` on the entries ``m[i][j]`` (floats or arrays)."""
+    (r00, r01, r02, x), (r10, r11, r12, y), (r20, r21, r22, z), (b0, b1, b2, b3) = m
+    residuals = (r00 * r00 + r10 * r10 + r20 * r20 - 1.0, r01 * r01 + r11 * r11 + r21 * r21 - 1.0,
+                 r02 * r02 + r12 * r12 + r22 * r22 - 1.0, r00 * r01 + r10 * r11 + r20 * r21,
+                 r00 * r02 + r10 * r12 + r20 * r22, r01 * r02 + r11 * r12 + r21 * r22,
+                 r00 * (r11 * r22 - r12 * r21) - r01 * (r10 * r22 - r12 * r20)
+                 + r02 * (r10 * r21 - r11 * r20) - 1.0, b0, b1, b2, b3 - 1.0)
+    # NaN compares false, and max() drops it unless it comes first: the matrix is finite only
+    # if the sum of the residuals and the translation is.
+    return (largest(residuals) <= atol) & (abs(sum(residuals) + (x + y + z)) < np.inf)
 
 
 def wrap_angle(angle: ArrayLike) -> Array:

@@ -121,3 +121,22 @@ def test_friction_from_table_5_1():
 def test_bad_shapes():
     with pytest.raises(ValueError, match=r"shape \(6,\) or \(N, 6\)"):
         dynamics.rnea(np.zeros(5), np.zeros(5), np.zeros(5))
+
+
+def test_bad_values_raise():
+    good = np.zeros(6)
+    nan = np.array([0.0, np.nan, 0, 0, 0, 0])
+    for args in ((nan, good, good), (good, nan, good), (good, good, nan[None])):
+        with pytest.raises(ValueError, match="NaN or inf"):
+            dynamics.rnea(*args)
+    with pytest.raises(TypeError, match="qd must hold numbers"):
+        dynamics.rnea(good, ["1"] * 6, good)
+
+
+def test_rnea_broadcasts_and_batches_across_chunks(states):
+    q, qd, qdd = (np.tile(x, (10, 1)) for x in states)     # 3000 states, more than one chunk
+    tau = dynamics.rnea(q, qd, qdd)
+    np.testing.assert_allclose(tau[2999], dynamics.rnea(q[2999], qd[2999], qdd[2999]),
+                               atol=1e-14)
+    np.testing.assert_allclose(dynamics.rnea(q[:4], qd[0], 0.0 * qdd[0]),
+                               [dynamics.rnea(x, qd[0], np.zeros(6)) for x in q[:4]], atol=1e-14)

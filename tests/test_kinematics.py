@@ -168,3 +168,34 @@ def test_wrist_position_reachable_agrees_with_fk():
     assert not kinematics.wrist_position_reachable(far).any()
     mirrored = kinematics.fkine(inside)[:, :3, 3] * [1, -1, 1]
     assert kinematics.wrist_position_reachable(mirrored[mirrored[:, 1] < -0.01]).mean() == 0
+
+
+@pytest.mark.parametrize("function", [kinematics.fkine, kinematics.jacobian,
+                                      kinematics.link_frames])
+@pytest.mark.parametrize("bad", [np.nan, np.inf])
+def test_non_finite_joint_angles_raise_like_ikine(function, bad):
+    q = np.full(6, 0.3)
+    q[2] = bad
+    with pytest.raises(ValueError, match="NaN or inf"):
+        function(q)
+    with pytest.raises(ValueError, match="NaN or inf"):
+        function(np.stack([np.zeros(6), q]))
+
+
+@pytest.mark.parametrize("function", [kinematics.fkine, kinematics.jacobian])
+def test_numeric_strings_are_refused(function):
+    with pytest.raises(TypeError, match="must hold numbers"):
+        function(["0.1"] * 6)
+    with pytest.raises(TypeError, match="must hold numbers"):
+        kinematics.ikine(np.eye(4).astype(str))
+
+
+def test_one_pose_and_batch_paths_agree(poses):
+    q, _ = poses
+    for function in (kinematics.fkine, kinematics.jacobian):
+        batch = function(q[:50])
+        np.testing.assert_array_equal(np.array([function(x) for x in q[:50]]).shape, batch.shape)
+        np.testing.assert_allclose([function(x) for x in q[:50]], batch, atol=1e-14)
+        np.testing.assert_allclose(function(q[0].tolist()), batch[0], atol=1e-14)
+    np.testing.assert_allclose(kinematics.fkine(q[:3000], tool=True)[2500],
+                               kinematics.fkine(q[2500], tool=True), atol=1e-14)

@@ -1,0 +1,164 @@
+"""The closed-form inverse kinematics of Eq. (5)–(26), for :func:`mbotlib.kinematics.ikine`.
+
+The equations are written twice, on purpose: once on arrays for a chunk of poses, once on
+Python floats for a single pose, where numpy's per-call cost would be most of the time.  The
+two follow the same steps in the same order and are tested against each other.
+
+Both solve only the four branches with ``s_4 >= 0`` (``i4 = 0``) and obtain the other four by
+the shoulder flip: branch ``(1, 1 - i5, i2)`` is ``(theta_1 + pi, -theta_2, -theta_3,
+-theta_4, ., theta_6)`` of branch ``(0, i5, i2)`` (negating ``s_4`` negates ``s_5`` and the
+first two columns of ``{}^0R_3``, and keeps ``s_4 c_5``).  ``theta_6`` of both ``i5`` roots
+comes from one ``atan2`` (the root flips the sign of ``c_5``), its cosine and sine from
+angle-difference identities.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.typing import NDArray
+
+Array = NDArray[np.float64]
+N_BRANCHES, N_JOINTS = 8, 6
+SINGULAR = 1e-10
+#: Poses per chunk of the batched solver: its temporaries of 4 * 512 floats are 16 kB.
+CHUNK = 512
+_SIGNS = np.array([1.0, -1.0])
+_SIGMA = _SIGNS[:, None] * _SIGNS[None, :]          # sign of s_4 c_5 per (i4, i5)
+
+
+def solve_batch(t06: Array, a3: float, d5: float) -> Array:
+    """All eight branches for each pose of ``t06`` ``(n, 4, 4)``: ``(n, 8, 6)``, NaN where a
+    branch does not exist or is singular."""
+    n = t06.shape[0]
+    out = np.empty((n, 2, 2, 2, N_JOINTS))
+    for start in range(0, n, CHUNK):
+        _solve_chunk(t06[start:start + CHUNK], a3, d5, out[start:start + CHUNK])
+    return out.reshape(n, N_BRANCHES, N_JOINTS)
+
+
+def _solve_chunk(t06: Array, a3: float, d5: float, out: Array) -> None:
+    """Fill ``out`` ``(m, i4, i5, i2, joint)`` for the poses ``t06`` ``(m, 4, 4)``."""
+    # Components as contiguous vectors: m[i][j] is element (i, j) of every pose.
+    (r00, r01, r02, x), (r10, r11, r12, y), (r20, r21, r22, z) = np.ascontiguousarray(
+        t06[:, :3, :].transpose(1, 2, 0))
+    # Eq. (5)-(7): the base origin seen from frame 6, {}^6P = -R^T p.
+    px, py, pz = -(r00 * x + r10 * y + r20 * z), -(r01 * x + r11 * y + r21 * z), \
+        -(r02 * x + r12 * y + r22 * z)
+    # Eq. (9)-(15): theta_4 from the shoulder-wrist distance, theta_5 from Pz (s4 >= 0).
+    c4 = (px * px + py * py + pz * pz - d5 * d5 - a3 * a3) / (2.0 * d5 * a3)
+    reach = np.abs(c4) <= 1.0 + 1e-12
+    c4 = np.clip(c4, -1.0, 1.0)
+    s4 = np.sqrt(1.0 - c4 * c4)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s5 = pz / (-a3 * s4)
+    valid = reach & (s4 > SINGULAR) & (np.abs(s5) <= 1.0 + 1e-12)
+    s5 = np.clip(np.nan_to_num(s5), -1.0, 1.0)
+    c5 = np.sqrt(1.0 - s5 * s5)
+    # Eq. (16)-(21): theta_6 = atan2(Px, Py) - atan2(a3 s4 c5, d5 + a3 c4), per root of c5.
+    k1, k2 = d5 + a3 * c4, a3 * s4 * c5
+    base, phi = np.arctan2(px, py), np.arctan2(k2, k1)
+    rho, h = np.hypot(px, py), np.hypot(k1, k2)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cb, sb = np.where(rho > 0, py / rho, 1.0), np.where(rho > 0, px / rho, 0.0)
+        cp, sp = np.where(h > 0, k1 / h, 1.0), np.where(h > 0, k2 / h, 0.0)
+    theta6 = base[:, None] - _SIGNS * phi[:, None]                              # (m, i5)
+    theta6 = np.where(theta6 > np.pi, theta6 - 2 * np.pi,
+                      np.where(theta6 <= -np.pi, theta6 + 2 * np.pi, theta6))
+    c6 = (cb * cp)[:, None] + _SIGNS * (sb * sp)[:, None]
+    s6 = (sb * cp)[:, None] - _SIGNS * (cb * sp)[:, None]
+    c4, s4, s5, c5 = c4[:, None], s4[:, None], s5[:, None], c5[:, None] * _SIGNS
+    # {}^0R_3 = {}^0R_6 ({}^3R_6)^T; only its third column and third row are needed, from
+    # the rows m0, m1, m2 of {}^3R_6 (functions of theta_4..6).
+    m20, m21, m22 = s4 * s6 - c4 * c5 * c6, s4 * c6 + s6 * c4 * c5, s5 * c4
+    r = [v[:, None] for v in (r00, r01, r02, r10, r11, r12, r20, r21, r22)]
+    col0 = r[0] * m20 + r[1] * m21 + r[2] * m22
+    col1 = r[3] * m20 + r[4] * m21 + r[5] * m22
+    s2 = r[6] * m20 + r[7] * m21 + r[8] * m22
+    row0 = r[6] * (-s4 * c5 * c6 - s6 * c4) + r[7] * (s4 * s6 * c5 - c4 * c6) + r[8] * (s4 * s5)
+    row1 = r[6] * (s5 * c6) - r[7] * (s5 * s6) + r[8] * c5
+    # Eq. (22)-(26): theta_2 (two roots), then theta_1 and theta_3.
+    root = np.sqrt(col0 * col0 + col1 * col1)
+    valid = valid[:, None] & (root > SINGULAR)
+    theta1, theta2, theta3 = np.arctan2(-col1, -col0), np.arctan2(s2, root), np.arctan2(-row1, row0)
+    theta4, theta5 = np.arctan2(s4, c4), np.arctan2(s5, c5[:, :1])
+    flip = out[:, 1, ::-1]                                        # branches (1, 1 - i5, i2)
+    _write_pair(out[:, 0], theta1, theta2, theta3)
+    _write_pair(flip, plus_pi(theta1), -theta2, -theta3)
+    out[:, 0, :, :, 3], out[:, 1, :, :, 3] = theta4[..., None], -theta4[..., None]
+    for i4, t5 in ((0, theta5), (1, -theta5)):
+        out[:, i4, 0, :, 4], out[:, i4, 1, :, 4] = t5, reflect(t5)
+    out[:, 0, :, :, 5], flip[..., 5] = theta6[..., None], theta6[..., None]
+    out[:, 0][~valid], flip[~valid] = np.nan, np.nan
+
+
+def _write_pair(out: Array, theta1: Array, theta2: Array, theta3: Array) -> None:
+    """Joints 1-3 of both roots ``i2`` of Eq. (24) into ``out`` ``(m, i5, i2, joint)``:
+    negating both atan2 arguments adds pi, negating the second reflects about pi/2."""
+    out[:, :, 0, 0], out[:, :, 1, 0] = theta1, plus_pi(theta1)
+    out[:, :, 0, 1], out[:, :, 1, 1] = theta2, reflect(theta2)
+    out[:, :, 0, 2], out[:, :, 1, 2] = theta3, plus_pi(theta3)
+
+
+def plus_pi(angle):  # noqa: ANN001, ANN201 - arrays or floats
+    """``wrap(angle + pi)`` for angles in ``(-pi, pi]``."""
+    return np.where(angle > 0, angle - np.pi, angle + np.pi)
+
+
+def reflect(angle):  # noqa: ANN001, ANN201
+    """The other root ``pi - angle`` of a sine, wrapped as Eq. (15) and (24) take it."""
+    return np.where(angle > 0, np.pi - angle, -np.pi - angle)
+
+
+def solve_one(t06: list[list[float]], a3: float, d5: float) -> Array:
+    """:func:`solve_batch` for one pose given as nested lists: ``(8, 6)``."""
+    (r00, r01, r02, x), (r10, r11, r12, y), (r20, r21, r22, z) = t06[:3]
+    px, py, pz = -(r00 * x + r10 * y + r20 * z), -(r01 * x + r11 * y + r21 * z), \
+        -(r02 * x + r12 * y + r22 * z)
+    c4 = (px * px + py * py + pz * pz - d5 * d5 - a3 * a3) / (2.0 * d5 * a3)
+    sqrt, atan2, hypot, pi = math.sqrt, math.atan2, math.hypot, math.pi
+    out = [math.nan] * (N_BRANCHES * N_JOINTS)
+    reach = abs(c4) <= 1.0 + 1e-12
+    c4 = min(1.0, max(-1.0, c4))
+    s4 = sqrt(1.0 - c4 * c4)
+    if not reach or s4 <= SINGULAR or abs(pz / (-a3 * s4)) > 1.0 + 1e-12:
+        return np.fromiter(out, float, N_BRANCHES * N_JOINTS).reshape(N_BRANCHES, N_JOINTS)
+    s5 = min(1.0, max(-1.0, pz / (-a3 * s4)))
+    c5 = sqrt(1.0 - s5 * s5)
+    k1, k2 = d5 + a3 * c4, a3 * s4 * c5
+    base, phi, rho, h = atan2(px, py), atan2(k2, k1), hypot(px, py), hypot(k1, k2)
+    cb, sb = (py / rho, px / rho) if rho > 0 else (1.0, 0.0)
+    cp, sp = (k1 / h, k2 / h) if h > 0 else (1.0, 0.0)
+    theta4, theta5 = atan2(s4, c4), atan2(s5, c5)
+    # theta_5 per (i4, i5), as reflect() gives the second root (inlined: calls cost here).
+    fifth = ((theta5, pi - theta5 if theta5 > 0 else -pi - theta5),
+             (-theta5, pi + theta5 if theta5 < 0 else -pi + theta5))
+    for i5, g5 in ((0, 1.0), (1, -1.0)):
+        theta6 = base - g5 * phi
+        theta6 = theta6 - 2 * pi if theta6 > pi else theta6 + 2 * pi if theta6 <= -pi \
+            else theta6
+        c6, s6, c5b = cb * cp + g5 * sb * sp, sb * cp - g5 * cb * sp, g5 * c5
+        m20, m21, m22 = s4 * s6 - c4 * c5b * c6, s4 * c6 + s6 * c4 * c5b, s5 * c4
+        col0 = r00 * m20 + r01 * m21 + r02 * m22
+        col1 = r10 * m20 + r11 * m21 + r12 * m22
+        s2 = r20 * m20 + r21 * m21 + r22 * m22
+        row0 = (r20 * (-s4 * c5b * c6 - s6 * c4) + r21 * (s4 * s6 * c5b - c4 * c6)
+                + r22 * (s4 * s5))
+        row1 = r20 * (s5 * c6) - r21 * (s5 * s6) + r22 * c5b
+        root = sqrt(col0 * col0 + col1 * col1)
+        if root <= SINGULAR:
+            continue
+        t1, t2, t3 = atan2(-col1, -col0), atan2(s2, root), atan2(-row1, row0)
+        # The shoulder flip and the second root of Eq. (24), plus_pi() and reflect() inlined.
+        f1 = t1 - pi if t1 > 0 else t1 + pi
+        f2, f3 = -t2, -t3
+        t5, f5 = fifth[0][i5], fifth[1][1 - i5]
+        k, j = 12 * i5, 24 + 12 * (1 - i5)
+        out[k:k + 12] = (t1, t2, t3, theta4, t5, theta6, f1,
+                         pi - t2 if t2 > 0 else -pi - t2, t3 - pi if t3 > 0 else t3 + pi,
+                         theta4, t5, theta6)
+        out[j:j + 12] = (f1, f2, f3, -theta4, f5, theta6, f1 - pi if f1 > 0 else f1 + pi,
+                         pi - f2 if f2 > 0 else -pi - f2, f3 - pi if f3 > 0 else f3 + pi,
+                         -theta4, f5, theta6)
+    return np.fromiter(out, float, N_BRANCHES * N_JOINTS).reshape(N_BRANCHES, N_JOINTS)
