@@ -22,24 +22,25 @@ from numpy.typing import NDArray
 Array = NDArray[np.float64]
 N_BRANCHES, N_JOINTS = 8, 6
 SINGULAR = 1e-10
-#: Poses per chunk of the batched solver: its temporaries of 4 * 512 floats are 16 kB.
-CHUNK = 512
+#: Poses per chunk of the batched solver (temporaries of 2 * 4096 floats, 64 kB; fastest of
+#: 512-4096 measured).
+CHUNK = 4096
 _SIGNS = np.array([1.0, -1.0])
-_SIGMA = _SIGNS[:, None] * _SIGNS[None, :]          # sign of s_4 c_5 per (i4, i5)
 
 
 def solve_batch(t06: Array, a3: float, d5: float) -> Array:
     """All eight branches for each pose of ``t06`` ``(n, 4, 4)``: ``(n, 8, 6)``, NaN where a
     branch does not exist or is singular."""
     n = t06.shape[0]
-    out = np.empty((n, 2, 2, 2, N_JOINTS))
+    out = np.empty((n, N_BRANCHES * N_JOINTS))
     for start in range(0, n, CHUNK):
         _solve_chunk(t06[start:start + CHUNK], a3, d5, out[start:start + CHUNK])
     return out.reshape(n, N_BRANCHES, N_JOINTS)
 
 
 def _solve_chunk(t06: Array, a3: float, d5: float, out: Array) -> None:
-    """Fill ``out`` ``(m, i4, i5, i2, joint)`` for the poses ``t06`` ``(m, 4, 4)``."""
+    """Fill ``out`` ``(m, 48)`` for the poses ``t06`` ``(m, 4, 4)``; arrays are ``(m,)`` or
+    ``(2, m)``, the first axis the root ``i5`` of Eq. (15)."""
     # Components as contiguous vectors: m[i][j] is element (i, j) of every pose.
     (r00, r01, r02, x), (r10, r11, r12, y), (r20, r21, r22, z) = np.ascontiguousarray(
         t06[:, :3, :].transpose(1, 2, 0))
@@ -51,54 +52,59 @@ def _solve_chunk(t06: Array, a3: float, d5: float, out: Array) -> None:
     reach = np.abs(c4) <= 1.0 + 1e-12
     c4 = np.clip(c4, -1.0, 1.0)
     s4 = np.sqrt(1.0 - c4 * c4)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        s5 = pz / (-a3 * s4)
+    s5 = pz / (-a3 * np.maximum(s4, SINGULAR))       # s4 <= SINGULAR is not valid anyway
     valid = reach & (s4 > SINGULAR) & (np.abs(s5) <= 1.0 + 1e-12)
-    s5 = np.clip(np.nan_to_num(s5), -1.0, 1.0)
+    s5 = np.clip(s5, -1.0, 1.0)
     c5 = np.sqrt(1.0 - s5 * s5)
     # Eq. (16)-(21): theta_6 = atan2(Px, Py) - atan2(a3 s4 c5, d5 + a3 c4), per root of c5.
     k1, k2 = d5 + a3 * c4, a3 * s4 * c5
     base, phi = np.arctan2(px, py), np.arctan2(k2, k1)
-    rho, h = np.hypot(px, py), np.hypot(k1, k2)
+    rho, h = np.sqrt(px * px + py * py), np.sqrt(k1 * k1 + k2 * k2)
     with np.errstate(divide="ignore", invalid="ignore"):
         cb, sb = np.where(rho > 0, py / rho, 1.0), np.where(rho > 0, px / rho, 0.0)
         cp, sp = np.where(h > 0, k1 / h, 1.0), np.where(h > 0, k2 / h, 0.0)
-    theta6 = base[:, None] - _SIGNS * phi[:, None]                              # (m, i5)
+    sign = _SIGNS[:, None]
+    theta6 = base - sign * phi                                                   # (2, m)
     theta6 = np.where(theta6 > np.pi, theta6 - 2 * np.pi,
                       np.where(theta6 <= -np.pi, theta6 + 2 * np.pi, theta6))
-    c6 = (cb * cp)[:, None] + _SIGNS * (sb * sp)[:, None]
-    s6 = (sb * cp)[:, None] - _SIGNS * (cb * sp)[:, None]
-    c4, s4, s5, c5 = c4[:, None], s4[:, None], s5[:, None], c5[:, None] * _SIGNS
+    c6, s6 = cb * cp + sign * (sb * sp), sb * cp - sign * (cb * sp)
+    theta5 = np.arctan2(s5, c5)
+    c5 = sign * c5
     # {}^0R_3 = {}^0R_6 ({}^3R_6)^T; only its third column and third row are needed, from
     # the rows m0, m1, m2 of {}^3R_6 (functions of theta_4..6).
     m20, m21, m22 = s4 * s6 - c4 * c5 * c6, s4 * c6 + s6 * c4 * c5, s5 * c4
-    r = [v[:, None] for v in (r00, r01, r02, r10, r11, r12, r20, r21, r22)]
-    col0 = r[0] * m20 + r[1] * m21 + r[2] * m22
-    col1 = r[3] * m20 + r[4] * m21 + r[5] * m22
-    s2 = r[6] * m20 + r[7] * m21 + r[8] * m22
-    row0 = r[6] * (-s4 * c5 * c6 - s6 * c4) + r[7] * (s4 * s6 * c5 - c4 * c6) + r[8] * (s4 * s5)
-    row1 = r[6] * (s5 * c6) - r[7] * (s5 * s6) + r[8] * c5
+    col0 = r00 * m20 + r01 * m21 + r02 * m22
+    col1 = r10 * m20 + r11 * m21 + r12 * m22
+    s2 = r20 * m20 + r21 * m21 + r22 * m22
+    row0 = r20 * (-s4 * c5 * c6 - s6 * c4) + r21 * (s4 * s6 * c5 - c4 * c6) + r22 * (s4 * s5)
+    row1 = r20 * (s5 * c6) - r21 * (s5 * s6) + r22 * c5
     # Eq. (22)-(26): theta_2 (two roots), then theta_1 and theta_3.
     root = np.sqrt(col0 * col0 + col1 * col1)
-    valid = valid[:, None] & (root > SINGULAR)
-    theta1, theta2, theta3 = np.arctan2(-col1, -col0), np.arctan2(s2, root), np.arctan2(-row1, row0)
-    theta4, theta5 = np.arctan2(s4, c4), np.arctan2(s5, c5[:, :1])
-    flip = out[:, 1, ::-1]                                        # branches (1, 1 - i5, i2)
-    _write_pair(out[:, 0], theta1, theta2, theta3)
-    _write_pair(flip, plus_pi(theta1), -theta2, -theta3)
-    out[:, 0, :, :, 3], out[:, 1, :, :, 3] = theta4[..., None], -theta4[..., None]
-    for i4, t5 in ((0, theta5), (1, -theta5)):
-        out[:, i4, 0, :, 4], out[:, i4, 1, :, 4] = t5, reflect(t5)
-    out[:, 0, :, :, 5], flip[..., 5] = theta6[..., None], theta6[..., None]
-    out[:, 0][~valid], flip[~valid] = np.nan, np.nan
+    # NaN marks a missing branch: added to every angle, it survives the derivations below.
+    missing = np.where(valid & (root > SINGULAR), 0.0, np.nan)                  # (2, m)
+    theta1 = np.arctan2(-col1, -col0) + missing
+    theta2 = np.arctan2(s2, root) + missing
+    theta3 = np.arctan2(-row1, row0) + missing
+    theta4 = np.arctan2(s4, c4)
+    _write(out, theta1, theta2, theta3, theta4 + missing, theta6 + missing,
+           np.stack([theta5, reflect(theta5)]) + missing)
+    _write(out, plus_pi(theta1), -theta2, -theta3, missing - theta4, theta6 + missing,
+           np.stack([reflect(-theta5), -theta5]) + missing, flipped=True)
 
 
-def _write_pair(out: Array, theta1: Array, theta2: Array, theta3: Array) -> None:
-    """Joints 1-3 of both roots ``i2`` of Eq. (24) into ``out`` ``(m, i5, i2, joint)``:
-    negating both atan2 arguments adds pi, negating the second reflects about pi/2."""
-    out[:, :, 0, 0], out[:, :, 1, 0] = theta1, plus_pi(theta1)
-    out[:, :, 0, 1], out[:, :, 1, 1] = theta2, reflect(theta2)
-    out[:, :, 0, 2], out[:, :, 1, 2] = theta3, plus_pi(theta3)
+def _write(out: Array, theta1: Array, theta2: Array, theta3: Array, theta4: Array,
+           theta6: Array, theta5: Array, flipped: bool = False) -> None:
+    """Both roots ``i2`` of Eq. (24) of the branches ``(0, i5)``, or of their flips
+    ``(1, 1 - i5)``, into the columns of ``out``, one strided column at a time (a copy whose
+    inner loop runs over the poses).  Negating both atan2 arguments adds pi; negating the
+    second reflects about pi/2."""
+    twins = (plus_pi(theta1), reflect(theta2), plus_pi(theta3))
+    for i5 in (0, 1):
+        branch = 4 + 2 * (1 - i5) if flipped else 2 * i5
+        for i2, (a1, a2, a3) in enumerate(((theta1, theta2, theta3), twins)):
+            column = N_JOINTS * (branch + i2)
+            for joint, angle in enumerate((a1, a2, a3, theta4, theta5, theta6)):
+                out[:, column + joint] = angle[i5]
 
 
 def plus_pi(angle):  # noqa: ANN001, ANN201 - arrays or floats
