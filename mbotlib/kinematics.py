@@ -271,7 +271,8 @@ def manipulability(q: ArrayLike, model: MDHModel | None = None) -> Array | float
 # --------------------------------------------------------------------------- inverse kinematics
 
 @cache
-def _check_ik_structure(model: MDHModel) -> None:
+def check_ik_structure(model: MDHModel) -> None:
+    """Raise ``ValueError`` unless ``model`` has the structure the closed-form IK needs."""
     expected_alpha = np.array([0, -1, 1, -1, 1, -1]) * math.pi / 2
     expected_offset = np.array([0, -1, 0, 1, 0, 0]) * math.pi / 2
     a_pattern = np.delete(model.a, 3)
@@ -318,7 +319,7 @@ def ikine(pose: ArrayLike, model: MDHModel | None = None, *, tool: bool = False)
     ones ``TypeError``.
     """
     model = model or mbot()
-    _check_ik_structure(model)
+    check_ik_structure(model)
     if type(pose) is np.ndarray and pose.shape == (4, 4) and pose.dtype == np.float64 \
             and not tool:
         rows = pose.tolist()
@@ -328,54 +329,6 @@ def ikine(pose: ArrayLike, model: MDHModel | None = None, *, tool: bool = False)
     if shape == ():
         return _ikine.solve_one(batch[0].tolist(), model.a3, model.d5)
     return _ikine.solve_batch(batch, model.a3, model.d5).reshape(shape + (N_BRANCHES, N_JOINTS))
-
-
-def wrist_position_reachable(points: ArrayLike, model: MDHModel | None = None, *,
-                             samples: int = 361) -> NDArray[np.bool_]:
-    """Whether each wrist position ``(..., 3)`` [m] is reachable within the joint limits.
-
-    The wrist position depends on ``q1..q4`` only.  ``|p|`` fixes ``q4`` (Eq. (10)); the
-    shoulder is a ZYZ chain, ``{}^0R_3 = R_z(q1) R_y(q2 - pi/2) R_z(q3)`` for the Table 2.1
-    structure, so for each of ``samples`` values of ``q3`` in its limits the direction of
-    ``p`` gives ``q1`` (two roots) and ``q2`` in closed form; a point counts as reachable when
-    any such solution lies within the limits.  ``q5`` and ``q6`` are free.
-    """
-    model = model or mbot()
-    _check_ik_structure(model)
-    points = np.asarray(points, dtype=float)
-    flat = points.reshape(-1, 3)
-    a3, d5 = model.a3, model.d5
-    distance = np.linalg.norm(flat, axis=1)
-    c4 = (distance**2 - a3**2 - d5**2) / (2 * a3 * d5)
-    q4 = np.arccos(np.clip(c4, -1.0, 1.0))
-    q4 = np.where(q4 >= model.lower[3] - 1e-12, q4, -q4)
-    ok = (np.abs(c4) <= 1.0) & (q4 >= model.lower[3] - 1e-9) & (q4 <= model.upper[3] + 1e-9)
-    candidates = np.flatnonzero(ok)
-    flat, distance, q4 = flat[candidates], distance[candidates], q4[candidates]
-    # The wrist in frame 3 is (a3 + d5 c4, 0, -d5 s4).
-    u = np.stack([a3 + d5 * np.cos(q4), np.zeros_like(q4), -d5 * np.sin(q4)], axis=1)
-    u /= np.linalg.norm(u, axis=1, keepdims=True)
-    d = flat / np.where(distance > 0, distance, 1.0)[:, None]
-    q3 = np.linspace(model.lower[2], model.upper[2], samples)[None, :]
-    ux, uz = u[:, :1], u[:, 2:]
-    dx, dy, dz = d[:, :1], d[:, 1:2], d[:, 2:]
-    # y-row: ux sin(q3) = -sin(q1) dx + cos(q1) dy  =>  q1 = atan2(dy, dx) - asin(...) roots.
-    rho = np.hypot(dx, dy)
-    ratio = np.where(rho > 0, ux * np.sin(q3) / np.where(rho > 0, rho, 1.0), 2.0)
-    feasible = np.abs(ratio) <= 1.0
-    base = np.arctan2(dy, dx)
-    a = ux * np.cos(q3)
-    found = np.zeros(candidates.size, dtype=bool)
-    for root in (np.arcsin(np.clip(ratio, -1, 1)), np.pi - np.arcsin(np.clip(ratio, -1, 1))):
-        q1 = wrap_angle(base - root)
-        x = np.cos(q1) * dx + np.sin(q1) * dy
-        q2 = wrap_angle(np.arctan2(uz * x - a * dz, a * x + uz * dz) + np.pi / 2)
-        inside = (feasible & (q1 >= model.lower[0] - 1e-9) & (q1 <= model.upper[0] + 1e-9)
-                  & (q2 >= model.lower[1] - 1e-9) & (q2 <= model.upper[1] + 1e-9))
-        found |= inside.any(axis=1)
-    reachable = np.zeros(ok.shape, dtype=bool)
-    reachable[candidates] = found
-    return reachable.reshape(points.shape[:-1])
 
 
 def within_limits(q: ArrayLike, model: MDHModel | None = None,

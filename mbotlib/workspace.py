@@ -1,4 +1,5 @@
-"""Workspace analysis (§2.1, §6.1.2): reachable lattices and whether an envelope fits in them."""
+"""Workspace analysis (§2.1, §6.1.2): the closed-form wrist inverse kinematics, reachable
+lattices, and whether an envelope fits in them."""
 
 from __future__ import annotations
 
@@ -7,7 +8,98 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .kinematics import MDHModel, fkine, mbot, wrist_position_reachable
+Array = NDArray[np.float64]
+
+from .kinematics import MDHModel, UnreachableError, check_ik_structure, fkine, mbot
+from .transforms import wrap_angle
+
+
+def _wrist_solutions(points: ArrayLike, model: MDHModel, samples: int):  # noqa: ANN202
+    """The closed form behind :func:`wrist_ikine`, for ``points`` ``(K, 3)``: the candidate
+    indices, ``q4`` ``(k,)``, ``q3`` ``(1, samples)``, and per root of ``q1`` the arrays
+    ``(q1, q2, inside)`` of shape ``(k, samples)``."""
+    check_ik_structure(model)
+    flat = np.asarray(points, dtype=float)
+    a3, d5 = model.a3, model.d5
+    distance = np.linalg.norm(flat, axis=1)
+    c4 = (distance**2 - a3**2 - d5**2) / (2 * a3 * d5)
+    q4 = np.arccos(np.clip(c4, -1.0, 1.0))
+    q4 = np.where(q4 >= model.lower[3] - 1e-12, q4, -q4)
+    ok = (np.abs(c4) <= 1.0) & (q4 >= model.lower[3] - 1e-9) & (q4 <= model.upper[3] + 1e-9)
+    candidates = np.flatnonzero(ok)
+    flat, distance, q4 = flat[candidates], distance[candidates], q4[candidates]
+    # The wrist in frame 3 is (a3 + d5 c4, 0, -d5 s4).
+    u = np.stack([a3 + d5 * np.cos(q4), np.zeros_like(q4), -d5 * np.sin(q4)], axis=1)
+    u /= np.linalg.norm(u, axis=1, keepdims=True)
+    d = flat / np.where(distance > 0, distance, 1.0)[:, None]
+    q3 = np.linspace(model.lower[2], model.upper[2], samples)[None, :]
+    ux, uz = u[:, :1], u[:, 2:]
+    dx, dy, dz = d[:, :1], d[:, 1:2], d[:, 2:]
+    # y-row: ux sin(q3) = -sin(q1) dx + cos(q1) dy  =>  q1 = atan2(dy, dx) - asin(...) roots.
+    rho = np.hypot(dx, dy)
+    ratio = np.where(rho > 0, ux * np.sin(q3) / np.where(rho > 0, rho, 1.0), 2.0)
+    feasible = np.abs(ratio) <= 1.0
+    base = np.arctan2(dy, dx)
+    a = ux * np.cos(q3)
+    roots = []
+    for root in (np.arcsin(np.clip(ratio, -1, 1)), np.pi - np.arcsin(np.clip(ratio, -1, 1))):
+        q1 = wrap_angle(base - root)
+        x = np.cos(q1) * dx + np.sin(q1) * dy
+        q2 = wrap_angle(np.arctan2(uz * x - a * dz, a * x + uz * dz) + np.pi / 2)
+        inside = (feasible & (q1 >= model.lower[0] - 1e-9) & (q1 <= model.upper[0] + 1e-9)
+                  & (q2 >= model.lower[1] - 1e-9) & (q2 <= model.upper[1] + 1e-9))
+        roots.append((q1, q2, inside))
+    return candidates, q4, q3, roots
+
+
+def wrist_ikine(points: ArrayLike, model: MDHModel | None = None, *,
+                samples: int = 361) -> Array:
+    """Closed-form inverse kinematics of the wrist position, within the joint limits.
+
+    The wrist position depends on ``q1..q4`` only.  ``|p|`` fixes ``q4`` (Eq. (10)); the
+    shoulder is a ZYZ chain, ``{}^0R_3 = R_z(q1) R_y(q2 - pi/2) R_z(q3)`` for the Table 2.1
+    structure, so for each of ``samples`` values of ``q3`` spanning its limits (the one
+    redundant joint) the direction of ``p`` gives ``q1`` (two roots) and ``q2``.  For points
+    ``(..., 3)`` [m] returns ``(..., 2 * samples, 4)`` solutions ``q1..q4`` [rad], NaN where
+    one leaves the limits or does not exist; ``q5`` and ``q6`` are free.
+    """
+    model = model or mbot()
+    points = np.asarray(points, dtype=float)
+    flat = points.reshape(-1, 3)
+    out = np.full((flat.shape[0], 2, samples, 4), np.nan)
+    candidates, q4, q3, roots = _wrist_solutions(flat, model, samples)
+    for k, (q1, q2, inside) in enumerate(roots):
+        found = np.stack(np.broadcast_arrays(q1, q2, q3, q4[:, None]), axis=-1)
+        out[candidates, k] = np.where(inside[..., None], found, np.nan)
+    return out.reshape(points.shape[:-1] + (2 * samples, 4))
+
+
+def wrist_position_reachable(points: ArrayLike, model: MDHModel | None = None, *,
+                             samples: int = 361) -> NDArray[np.bool_]:
+    """Whether each wrist position ``(..., 3)`` [m] has a :func:`wrist_ikine` solution."""
+    model = model or mbot()
+    points = np.asarray(points, dtype=float)
+    flat = points.reshape(-1, 3)
+    candidates, _, _, roots = _wrist_solutions(flat, model, samples)
+    reachable = np.zeros(flat.shape[0], dtype=bool)
+    reachable[candidates] = np.any([inside.any(axis=1) for _, _, inside in roots], axis=0)
+    return reachable.reshape(points.shape[:-1])
+
+
+def nearest_wrist_solution(point: ArrayLike, q_ref: ArrayLike, model: MDHModel | None = None,
+                           *, samples: int = 361) -> Array:
+    """The joint vector nearest ``q_ref`` (wrapped joint-space distance) that puts the wrist
+    at ``point`` [m] within the limits: ``q1..q4`` from :func:`wrist_ikine`, ``q5, q6`` kept
+    from ``q_ref``.  Raises :class:`~mbotlib.kinematics.UnreachableError` if there is none."""
+    q_ref = np.asarray(q_ref, dtype=float)
+    solutions = wrist_ikine(point, model, samples=samples)
+    distance = np.linalg.norm(wrap_angle(solutions - q_ref[:4]), axis=-1)
+    if np.isnan(distance).all():
+        raise UnreachableError(f"wrist position {np.asarray(point).tolist()} is not reachable "
+                               "within the joint limits")
+    q = q_ref.copy()
+    q[:4] = solutions[np.nanargmin(distance)]
+    return q
 
 
 @dataclass(frozen=True)
@@ -47,7 +139,7 @@ def reachable_lattice(model: MDHModel | None = None, spacing: float = 0.0025,
     """Sample the wrist workspace within the model's joint limits on a lattice of ``spacing``.
 
     The lattice spans the bounding box of FK samples of the joint box, plus one spacing; each
-    point is classified by :func:`~mbotlib.kinematics.wrist_position_reachable`.
+    point is classified by :func:`wrist_position_reachable`.
     """
     model = model or mbot()
     rng = np.random.default_rng(seed)

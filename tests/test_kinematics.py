@@ -6,7 +6,7 @@ import pinocchio as pin
 import pytest
 import sympy as sp
 
-from mbotlib import dynamics, kinematics, symbolic
+from mbotlib import dynamics, kinematics, symbolic, workspace
 from mbotlib.kinematics import UnreachableError
 from mbotlib.transforms import wrap_angle
 
@@ -162,12 +162,12 @@ def test_wrist_position_reachable_agrees_with_fk():
     m = kinematics.mbot()
     rng = np.random.default_rng(6)
     inside = m.lower + rng.random((3000, 6)) * (m.upper - m.lower)
-    assert kinematics.wrist_position_reachable(kinematics.fkine(inside)[:, :3, 3]).all()
+    assert workspace.wrist_position_reachable(kinematics.fkine(inside)[:, :3, 3]).all()
     # Points beyond the reach, and the mirror images of octant points, are not reachable.
     far = kinematics.fkine(inside)[:, :3, 3] * 1.5
-    assert not kinematics.wrist_position_reachable(far).any()
+    assert not workspace.wrist_position_reachable(far).any()
     mirrored = kinematics.fkine(inside)[:, :3, 3] * [1, -1, 1]
-    assert kinematics.wrist_position_reachable(mirrored[mirrored[:, 1] < -0.01]).mean() == 0
+    assert workspace.wrist_position_reachable(mirrored[mirrored[:, 1] < -0.01]).mean() == 0
 
 
 @pytest.mark.parametrize("function", [kinematics.fkine, kinematics.jacobian,
@@ -199,3 +199,22 @@ def test_one_pose_and_batch_paths_agree(poses):
         np.testing.assert_allclose(function(q[0].tolist()), batch[0], atol=1e-14)
     np.testing.assert_allclose(kinematics.fkine(q[:3000], tool=True)[2500],
                                kinematics.fkine(q[2500], tool=True), atol=1e-14)
+
+
+def test_wrist_ikine_places_the_wrist_and_nearest_solution_picks_the_closest():
+    m = kinematics.mbot()
+    rng = np.random.default_rng(8)
+    q = m.lower + rng.random((20, 6)) * (m.upper - m.lower)
+    points = kinematics.fkine(q)[:, :3, 3]
+    solutions = workspace.wrist_ikine(points, samples=91)
+    assert solutions.shape == (20, 182, 4)
+    for point, found in zip(points, solutions, strict=True):
+        found = found[np.isfinite(found).all(axis=1)]
+        assert len(found) and kinematics.within_limits(np.c_[found, np.zeros((len(found), 2))]).all()
+        placed = kinematics.fkine(np.c_[found, np.zeros((len(found), 2))])[:, :3, 3]
+        np.testing.assert_allclose(placed, np.broadcast_to(point, placed.shape), atol=1e-12)
+    picked = workspace.nearest_wrist_solution(points[0], q[0])
+    np.testing.assert_allclose(kinematics.fkine(picked)[:3, 3], points[0], atol=1e-12)
+    assert np.abs(picked - q[0]).max() < 10 * (m.upper[2] - m.lower[2]) / 360
+    with pytest.raises(UnreachableError, match="not reachable"):
+        workspace.nearest_wrist_solution(points[0] * 3, q[0])
