@@ -15,6 +15,7 @@ The ledger lives in ``data/claims/*.yaml``, one file per notebook, each of the f
         ours: "(p - a3**2 - d5**2)/(2*a3*d5)"
         tolerance: {rel: 0, abs: 0}
         status: reproduced        # reproduced | deviates | not-reproducible
+        evidence: independent     # what kind of evidence the entry is (EVIDENCE)
         note: ""
 
 ``thesis`` is the number (or list, or formula) as printed; formulas are SymPy text in the
@@ -23,19 +24,27 @@ shorthand of §2.5.1 (``c1`` for ``cos(theta1)``, see :mod:`mbotlib.symbolic`);
 code (``make ledger`` runs the notebooks with ``MBOT_RECORD_CLAIMS=1``, and :func:`check`
 then records the value it is given); ``tolerance`` decides ``reproduced`` against
 ``deviates`` with ``|ours - thesis| <= abs + rel * |thesis|`` element by element (for an
-``upper-bound`` claim, "less than X" in the thesis: ``ours <= thesis + abs + rel * |thesis|``).
+``upper-bound`` claim, "less than X" in the thesis: ``ours <= thesis + abs + rel * |thesis|``;
+for a ``lower-bound`` claim, "more than X": ``ours >= thesis - abs - rel * |thesis|``).
 A ``deviates`` entry must carry the investigated cause in ``note``; a
 ``not-reproducible`` entry carries the reason and no ``ours``.
 
 In the notebooks, ``check(id, value)`` fails when the value no longer matches the
 committed ``ours`` (a regression), or when the entry's status does not follow from
 ``thesis``, ``ours`` and ``tolerance``.  ``python -m mbotlib.claims`` prints the counts.
+
+``evidence`` says what kind of evidence an entry is (:data:`EVIDENCE`). Only an
+``independent`` entry that is ``reproduced`` counts as evidence that the thesis holds: the
+other kinds restate an input, confirm a value that was fitted to them, describe this
+project's own code, or hold a simulation against a measurement.  A ``thesis`` value that the
+text does not print but implies is marked in ``quantity`` as ``(thesis implies X: 'quote')``.
 """
 
 from __future__ import annotations
 
 import fcntl
 import os
+import re
 import sys
 from collections import Counter
 from dataclasses import dataclass, field
@@ -52,10 +61,21 @@ CLAIMS_DIR = DATA_DIR / "claims"
 STATUSES = ("reproduced", "deviates", "not-reproducible")
 #: How a status is shown: in ``Claim.summary()`` under each check, and in the tables.
 MARKS = {"reproduced": "✓", "deviates": "≠", "not-reproducible": "∅"}
-KINDS = ("number", "upper-bound", "expression")
+KINDS = ("number", "upper-bound", "lower-bound", "expression")
+#: The kinds of evidence an entry is, and what each means.
+EVIDENCE = {
+    "independent": "computed from the thesis's inputs, not fitted to this number",
+    "reconstruction-input": "the value was used to reconstruct a lost input, so it cannot "
+                            "confirm it",
+    "input": "the value is an input (or a printed result), restated",
+    "companion": "a property of this project's own code (the firmware, the protocol)",
+    "simulation-vs-measurement": "a simulation held against a measured result",
+}
 FIELDS = ("id", "source", "quantity", "unit", "kind", "thesis", "ours", "tolerance",
-          "regression", "status", "note")
-REQUIRED = ("id", "source", "quantity", "unit", "thesis", "tolerance", "status")
+          "regression", "status", "evidence", "note")
+REQUIRED = ("id", "source", "quantity", "unit", "thesis", "tolerance", "status", "evidence")
+#: How a constructed ``thesis`` value is labelled in ``quantity``.
+IMPLIES = re.compile(r"\(thesis implies (?P<value>[^:()]+): '[^']+'\)")
 #: Default bound for "our value no longer matches the committed one".
 DEFAULT_REGRESSION = {"rel": 1e-6, "abs": 1e-12}
 RECORD_ENV = "MBOT_RECORD_CLAIMS"
@@ -76,6 +96,7 @@ class Claim:
     thesis: Any
     tolerance: dict[str, float]
     status: str
+    evidence: str = "independent"
     ours: Any = None
     kind: str = "number"
     note: str = ""
@@ -99,6 +120,8 @@ class Claim:
             out.append(f"status {self.status!r} is not one of {STATUSES}")
         if self.kind not in KINDS:
             out.append(f"kind {self.kind!r} is not one of {KINDS}")
+        if self.evidence not in EVIDENCE:
+            out.append(f"evidence {self.evidence!r} is not one of {tuple(EVIDENCE)}")
         if self.status == "not-reproducible":
             if self.ours is not None:
                 out.append("a not-reproducible claim has no 'ours'")
@@ -110,6 +133,12 @@ class Claim:
                 out.append(f"status is {self.status!r} but thesis={brief(self.thesis)}, "
                            f"ours={brief(self.ours)}, tolerance={self.tolerance} "
                            f"make it {expected!r}")
+        label = IMPLIES.search(self.quantity)
+        if "thesis implies" in self.quantity and label is None:
+            out.append("a constructed thesis value is labelled \"(thesis implies X: 'quote')\"")
+        elif label is not None and not _same(yaml.safe_load(label["value"]), self.thesis):
+            out.append(f"the label 'thesis implies {label['value']}' differs from "
+                       f"thesis={brief(self.thesis)}")
         if self.status in ("deviates", "not-reproducible") and not self.note.strip():
             out.append(f"a {self.status!r} claim needs a note giving the cause")
         return out
@@ -152,7 +181,16 @@ def _close(kind: str, ours: Any, thesis: Any, tolerance: dict[str, float]) -> bo
     bound = tolerance.get("abs", 0.0) + tolerance.get("rel", 0.0) * np.abs(b)
     if kind == "upper-bound":
         return bool(np.all(a <= b + bound * (1 + 1e-12)))
+    if kind == "lower-bound":
+        return bool(np.all(a >= b - bound * (1 + 1e-12)))
     return bool(np.all(np.abs(a - b) <= bound * (1 + 1e-12)))
+
+
+def _same(label: Any, thesis: Any) -> bool:
+    try:
+        return bool(np.array_equal(np.asarray(label, dtype=float), np.asarray(thesis, dtype=float)))
+    except (TypeError, ValueError):
+        return False
 
 
 def _as_plain(value: Any, kind: str) -> Any:
@@ -176,6 +214,9 @@ def _parse(entry: dict[str, Any], chapter: str, file: Path) -> Claim:
     unknown = set(entry) - set(FIELDS)
     if unknown:
         raise DataError(f"{where}: unknown field(s) {sorted(unknown)}")
+    if entry["evidence"] not in EVIDENCE:
+        raise DataError(f"{where}: evidence {entry['evidence']!r} is not one of "
+                        f"{list(EVIDENCE)}")
     if not isinstance(entry["tolerance"], dict) or set(entry["tolerance"]) - {"abs", "rel"}:
         raise DataError(f"{where}: tolerance must be a mapping with 'abs' and/or 'rel'")
     claim = Claim(
@@ -186,6 +227,7 @@ def _parse(entry: dict[str, Any], chapter: str, file: Path) -> Claim:
         thesis=entry["thesis"],
         tolerance={k: float(v) for k, v in entry["tolerance"].items()},
         status=str(entry["status"]),
+        evidence=str(entry["evidence"]),
         ours=entry.get("ours"),
         kind=str(entry.get("kind", "number")),
         note=str(entry.get("note") or ""),
@@ -257,9 +299,14 @@ def check(claim_id: str, value: Any) -> Claim:
     value is recorded as the new ``ours`` (and the status derived from it) instead.
     Returns the claim; print it to show ``Claim.summary()``.
     """
-    claim = get(claim_id)
+    return _verify(get(claim_id), value, _record)
+
+
+def _verify(claim: Claim, value: Any, record: Any) -> Claim:
+    """:func:`check`'s logic for one entry; ``record`` writes the value when recording."""
+    claim_id = claim.id
     if os.environ.get(RECORD_ENV) == "1":
-        return _record(claim, value)
+        return record(claim, value)
     if value is None:
         if claim.status != "not-reproducible":
             raise ClaimError(f"{claim_id}: no value given, but the claim is {claim.status!r}")
@@ -318,6 +365,110 @@ def dump_ledger(raw: dict[str, Any]) -> str:
                      allow_unicode=True, width=100)
 
 
+# --- results of our own system, beyond the thesis: data/results.yaml ---------------------------
+#
+# The same mechanism for numbers that are not the thesis's: each result has a ``target`` (what
+# our system must achieve, with ``kind: upper-bound`` for "at most") instead of ``thesis``,
+# ``ours`` recorded by the code (MBOT_RECORD_CLAIMS=1), a ``regression`` bound, and a status
+# ``meets`` or ``misses`` (with a note saying why) derived from them; their evidence is
+# ``companion`` (a property of this project's own code).
+
+RESULTS_FILE = DATA_DIR / "results.yaml"
+#: A result's status, and the ledger status whose logic it follows.
+RESULT_STATUSES = {"meets": "reproduced", "misses": "deviates"}
+RESULT_MARKS = {"meets": "✓", "misses": "✗"}
+
+
+@dataclass
+class Result(Claim):
+    """One entry of ``data/results.yaml``; ``thesis`` holds the target."""
+
+    @property
+    def result_status(self) -> str:
+        return {v: k for k, v in RESULT_STATUSES.items()}.get(self.status, self.status)
+
+    def summary(self) -> str:
+        unit = "" if self.unit in ("-", "") else f" {self.unit}"
+        bound = "at most " if self.kind == "upper-bound" else ""
+        return (f"{RESULT_MARKS.get(self.result_status, '?')} {self.id} [{self.source}] "
+                f"{self.quantity}: target {bound}{brief(self.thesis)}{unit}, ours "
+                f"{brief(self.ours)}{unit} — {self.result_status}")
+
+
+def _result_entry(entry: dict[str, Any], path: Path) -> dict[str, Any]:
+    if not isinstance(entry, dict) or "target" not in entry or "thesis" in entry:
+        raise DataError(f"{path}: each result has a 'target' (and no 'thesis'): {entry!r}")
+    if entry.get("status") not in RESULT_STATUSES:
+        raise DataError(f"{path}, result {entry.get('id')!r}: status must be one of "
+                        f"{tuple(RESULT_STATUSES)}")
+    out = {k: v for k, v in entry.items() if k != "target"}
+    out["thesis"], out["status"] = entry["target"], RESULT_STATUSES[entry["status"]]
+    return out
+
+
+@cache
+def load_results(path: Path = RESULTS_FILE) -> dict[str, Result]:
+    """Every result of ``data/results.yaml``, by id."""
+    try:
+        raw = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    except yaml.YAMLError as error:
+        raise DataError(f"{path}: not valid YAML: {error}") from None
+    if not isinstance(raw, dict) or not isinstance(raw.get("results"), list):
+        raise DataError(f"{path}: expected a mapping with a 'results' list")
+    out: dict[str, Result] = {}
+    for entry in raw["results"]:
+        claim = _parse(_result_entry(entry, Path(path)), "results", Path(path))
+        if claim.id in out:
+            raise DataError(f"{path}: result id {claim.id!r} appears twice")
+        out[claim.id] = Result(**vars(claim))
+    return out
+
+
+def check_result(result_id: str, value: Any) -> Result:
+    """:func:`check` for a result of ``data/results.yaml``."""
+    try:
+        result = load_results()[result_id]
+    except KeyError:
+        raise KeyError(f"no result {result_id!r} in {RESULTS_FILE}") from None
+    _verify(result, value, _record_result)
+    return result
+
+
+def _record_result(result: Claim, value: Any) -> Claim:
+    assert result.file is not None
+    plain = _as_plain(value, result.kind)
+    with open(result.file, "r+", encoding="utf-8") as handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        raw = yaml.safe_load(handle.read())
+        for entry in raw["results"]:
+            if entry["id"] == result.id:
+                entry["ours"] = result.ours = plain
+                result.status = result.expected_status()
+                entry["status"] = {v: k for k, v in RESULT_STATUSES.items()}[result.status]
+        handle.seek(0)
+        handle.truncate()
+        order = ("id", "source", "quantity", "unit", "kind", "target", "ours", "tolerance",
+                 "regression", "status", "evidence", "note")
+        results = [{k: e[k] for k in order if k in e} for e in raw["results"]]
+        header = {k: v for k, v in raw.items() if k != "results"}
+        handle.write(yaml.dump({**header, "results": results}, Dumper=_LedgerDumper,
+                               sort_keys=False, allow_unicode=True, width=100))
+    load_results.cache_clear()
+    return result
+
+
+def results_table(results: dict[str, Result] | None = None) -> str:
+    """The results as a Markdown table: target, ours, status."""
+    results = load_results() if results is None else results
+    lines = ["| result | quantity | target | ours | status |", "|---|---|---|---|---|"]
+    for r in results.values():
+        unit = "" if r.unit in ("-", "") else f" {r.unit}"
+        bound = "≤ " if r.kind == "upper-bound" else ""
+        lines.append(f"| `{r.id}` | {r.quantity} | {bound}{brief(r.thesis)}{unit} | "
+                     f"{brief(r.ours)}{unit} | {RESULT_MARKS[r.result_status]} {r.result_status} |")
+    return "\n".join(lines)
+
+
 def counts(ledger: dict[str, Claim] | None = None) -> tuple[Counter[str], dict[str, Counter[str]]]:
     """Counts by status, and by chapter then status."""
     ledger = load_ledger() if ledger is None else ledger
@@ -326,6 +477,59 @@ def counts(ledger: dict[str, Claim] | None = None) -> tuple[Counter[str], dict[s
     for claim in ledger.values():
         by_chapter.setdefault(claim.chapter, Counter())[claim.status] += 1
     return by_status, by_chapter
+
+
+def evidence_counts(ledger: dict[str, Claim] | None = None) -> dict[str, Counter[str]]:
+    """Counts by evidence kind (in the order of :data:`EVIDENCE`), then status."""
+    ledger = load_ledger() if ledger is None else ledger
+    out: dict[str, Counter[str]] = {kind: Counter() for kind in EVIDENCE}
+    for claim in ledger.values():
+        out[claim.evidence][claim.status] += 1
+    return out
+
+
+def holding(ledger: dict[str, Claim] | None = None) -> list[Claim]:
+    """The entries that are evidence that the thesis holds: ``independent`` and ``reproduced``."""
+    ledger = load_ledger() if ledger is None else ledger
+    return [c for c in ledger.values() if c.evidence == "independent" and c.status == "reproduced"]
+
+
+def evidence_summary(ledger: dict[str, Claim] | None = None) -> str:
+    """One sentence: how many entries are reproduced from independent inputs, and the rest."""
+    ledger = load_ledger() if ledger is None else ledger
+    by_kind = evidence_counts(ledger)
+    others = [f"{by_kind[k]['reproduced']} {k}" for k in EVIDENCE
+              if k != "independent" and by_kind[k]["reproduced"]]
+    return (f"{len(holding(ledger))} of {len(ledger)} claims are reproduced from independent "
+            f"inputs; {sum(by_kind[k]['reproduced'] for k in EVIDENCE if k != 'independent')} "
+            f"more agree but are not evidence that the thesis holds ({', '.join(others)}).")
+
+
+def readme_counts(ledger: dict[str, Claim] | None = None) -> str:
+    """The counts as README.md states them (a test keeps the two equal)."""
+    ledger = load_ledger() if ledger is None else ledger
+    by_status, _ = counts(ledger)
+    held = len(holding(ledger))
+    return (f"The ledger holds {len(ledger)} claims: {by_status['reproduced']} reproduced, "
+            f"of which "
+            f"{held} from the thesis's own inputs (evidence `independent`, the only ones counted "
+            f"as evidence that the thesis holds) and {by_status['reproduced'] - held} that agree "
+            f"but restate an input, confirm a value fitted to them, describe this project's "
+            f"firmware or hold a simulation against a measurement; {by_status['deviates']} "
+            f"deviate and {by_status['not-reproducible']} are not reproducible.")
+
+
+def evidence_table(ledger: dict[str, Claim] | None = None) -> str:
+    """The counts by evidence kind and status as a Markdown table, with what each kind means."""
+    ledger = load_ledger() if ledger is None else ledger
+    by_kind = evidence_counts(ledger)
+    lines = ["| evidence | meaning | " + " | ".join(STATUSES) + " | total |",
+             "|---|---|" + "---:|" * (len(STATUSES) + 1)]
+    for kind, meaning in EVIDENCE.items():
+        row = by_kind[kind]
+        lines.append(f"| `{kind}` | {meaning} | " + " | ".join(str(row[s]) for s in STATUSES)
+                     + f" | {sum(row.values())} |")
+    return "\n".join(lines)
 
 
 def chapter_key(chapter: str) -> tuple[int, int, str]:
@@ -366,7 +570,8 @@ def counts_table(ledger: dict[str, Claim] | None = None) -> str:
 
 #: The columns :func:`markdown_table` can show: ``claim`` is the id with its source, ``cause``
 #: the note under another heading.
-TABLE_COLUMNS = ("id", "source", "claim", "quantity", "thesis", "ours", "status", "note", "cause")
+TABLE_COLUMNS = ("id", "source", "claim", "quantity", "thesis", "ours", "status", "evidence",
+                 "note", "cause")
 
 
 def markdown_table(claims: list[Claim],
@@ -389,7 +594,8 @@ def markdown_table(claims: list[Claim],
         return {"id": f"`{c.id}`", "source": c.source, "claim": f"`{c.id}` ({c.source})",
                 "quantity": c.quantity,
                 "thesis": value(c, c.thesis), "ours": value(c, c.ours),
-                "status": f"{MARKS.get(c.status, '?')} {c.status}", "note": c.note,
+                "status": f"{MARKS.get(c.status, '?')} {c.status}", "evidence": c.evidence,
+                "note": c.note,
                 "cause": c.note}
 
     lines = ["| " + " | ".join(columns) + " |",
@@ -406,6 +612,11 @@ def main(argv: list[str] | None = None) -> int:
     ledger = load_ledger()
     by_status, by_chapter = counts(ledger)
     print(f"{len(ledger)} claims: " + ", ".join(f"{by_status[s]} {s}" for s in STATUSES))
+    print(evidence_summary(ledger))
+    by_kind = evidence_counts(ledger)
+    print(f"{'evidence':>25} " + " ".join(f"{s:>17}" for s in STATUSES))
+    for kind in EVIDENCE:
+        print(f"{kind:>25} " + " ".join(f"{by_kind[kind][s]:>17}" for s in STATUSES))
     print(f"{'chapter':>8} " + " ".join(f"{s:>17}" for s in STATUSES))
     for chapter in sorted(by_chapter, key=chapter_key):
         row = by_chapter[chapter]

@@ -10,27 +10,32 @@ claims:
   ours: null
   tolerance: {}
   status: not-reproducible
+  evidence: independent
   note: 'The path of Fig. 6.1 is not given, so the figure and its 0.08 m threshold cannot be recomputed.
     The notebook shows the same analysis on a vertical path through the workspace: the manipulability
     falls to zero at the stretched-arm boundary |p| = a3 + d5 = 110 mm (the q = 0 singularity the thesis
     names), and the 0.08 m mark is drawn for comparison.'
 - id: ch6.fig6_4.z_error_largest
   source: §6.3, Fig. 6.4
-  quantity: the largest Cartesian tracking error is along z (1 = yes), resolved-rate helix tracking
+  quantity: 'the largest Cartesian tracking error is along z, resolved-rate helix tracking (thesis implies
+    1: ''significant error in the z-axis, with tolerable error in the x and y-axis'')'
   unit: '-'
   thesis: 1
-  ours: 0.0
+  ours: null
   tolerance:
     abs: 0
-  status: deviates
-  note: 'With exact kinematics the open-loop resolved-rate scheme tracks the helix to tens of micrometres,
-    with the largest error in y (then x, then z); the error is the first-order integration error of the
-    fixed 10 ms step and vanishes with a position feedback term. The thesis''s ''significant error in
-    the z-axis'' is therefore not a property of inverse-Jacobian control on this arm. Possible causes,
-    none checkable from the text: the joint servo dynamics or a coarse step in its Simulink model, another
-    start configuration (it names joints 2 and 5 as carrying z; here joints 2 and 4 do), or a ''wave''
-    with faster z motion than the single-turn helix assumed here. The path itself is read from an ambiguous
-    description and the start pose is not given.'
+  status: not-reproducible
+  evidence: independent
+  note: 'Not reproducible: the claim rests on a path and a start pose the text does not give (the ''wave
+    like trajectory'' is read here as one turn of a helix; no start configuration is printed). What could
+    be tested was: (1) the start pose: in all eight inverse-kinematics branches of the path''s first point
+    the largest open-loop error is along y (39-47 um in x, 56-57 um in y, 2-28 um in z, the Euler error
+    of the 10 ms step); (2) the joint servo dynamics: each joint following its resolved-rate angles through
+    the digital cascade of §4.2 (D1 at 800 us, D2 at 3.2 ms, velocity feed-forward, 5 V supply, Coulomb
+    friction and stiction; resolved_rate.through_servos) lags by less than 0.4 mrad and leaves the largest
+    error along y (57-58 um, z 5-28 um); (3) closing the loop on position removes the error altogether.
+    None makes z the largest. Earlier this entry recorded ours = 0 (deviates) from the kinematic run alone;
+    it is now not-reproducible because the remaining explanation (another path) cannot be tested.'
 - id: ch6.fig6_7.position_error_discrete
   source: §6.4, Fig. 6.7
   quantity: max |position error|, LSPB 0 -> 0.5 rad in 0.5 s, digital cascade (D1 at 800 us, D2 at 3.2
@@ -41,6 +46,7 @@ claims:
   ours: 0.000123928495697
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch6.fig6_7.velocity_error_discrete
   source: §6.4, Fig. 6.7
@@ -51,11 +57,13 @@ claims:
   ours: 0.0288
   tolerance: {}
   status: deviates
+  evidence: independent
   note: The digital loop (D1, D2 with ZOH) exceeds 0.02 rad/s for 0.4 % of the run, peaking at 0.029 rad/s
     at the first outer-loop sample (t = 3.2 ms, before the position loop updates its speed command) and
     briefly where the blends switch the acceleration; the continuous loop stays within 0.0053 rad/s (ch6.fig6_7.velocity_error_continuous).
-    The thesis's Simulink model may have been the continuous one, or had a different timing of the outer-loop
-    sample.
+    The continuous cascade meets the bound (ch6.fig6_7.velocity_error_continuous, 0.0053 rad/s), so the
+    printed bound fits a continuous model; the text does not say which model its Fig. 6.7 ran, so the
+    cause is not established.
 - id: ch6.fig6_7.position_error_continuous
   source: §6.4, Fig. 6.7
   quantity: max |position error|, same trajectory, continuous cascade (C1, C2)
@@ -65,6 +73,7 @@ claims:
   ours: 3.25636686292e-05
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch6.fig6_7.velocity_error_continuous
   source: §6.4, Fig. 6.7
@@ -75,6 +84,7 @@ claims:
   ours: 0.00530644101712
   tolerance: {}
   status: reproduced
+  evidence: independent
   note: ''
 - id: ch6.conclusion.velocity_error
   source: §7.2
@@ -87,10 +97,12 @@ claims:
   tolerance:
     rel: 0.25
   status: deviates
+  evidence: independent
   note: 'The conclusion''s ''velocity with an error of 0.0018'' is 16x below the simulated peak velocity
     error (0.029 rad/s digital, 0.0053 rad/s continuous) and contradicts §6.4''s ''less than 0.02 rad/s'',
-    which the simulation supports. Most likely a transcription slip: 0.0018 looks like §6.4''s position
-    bound 1.8e-4 with a misplaced decimal point.'
+    which the simulation supports. Cause not found: no simulated error is near 0.0018 (velocity 0.029
+    digital, 0.0053 continuous rad/s; position 1.2e-4 and 3.3e-5 rad); its digits are those of §6.4''s
+    position bound 1.8e-4 rad moved by one place.'
 - id: ch6.conclusion.position_error
   source: §7.2
   quantity: position tracking error of the simulated LSPB test (digital cascade), against the value the
@@ -102,10 +114,12 @@ claims:
   tolerance:
     rel: 0.25
   status: deviates
-  note: The conclusion's 'position with an error of 0.018 [rads^-1]' is 145x the simulated peak position
-    error (1.2e-4 rad) and carries a velocity unit; §6.4's 'less than 1.8e-4 rad' is what the simulation
-    supports. Most likely the two values of §6.4 were swapped and their decimals shifted when the conclusion
-    was written.
+  evidence: independent
+  note: 'The conclusion''s ''position with an error of 0.018 [rads^-1]'' is 145x the simulated peak position
+    error (1.2e-4 rad) and carries a velocity unit; §6.4''s ''less than 1.8e-4 rad'' is what the simulation
+    supports. Cause not found: no simulated error is near 0.018 in either unit (position 1.2e-4 rad digital,
+    3.3e-5 continuous; velocity 0.029 and 0.0053 rad/s); 0.018 has the digits of §6.4''s position bound
+    1.8e-4 rad.'
 - id: ch6.fig6_8.measured
   source: §6.4, Fig. 6.8
   quantity: the recorded position datasets M1..M6 of the joint actuator following the 1 deg -> 57 deg
@@ -115,6 +129,7 @@ claims:
   ours: null
   tolerance: {}
   status: not-reproducible
+  evidence: simulation-vs-measurement
   note: The measured datasets are not published (nor the trajectory's duration). The notebook runs the
     trajectory on the controller firmware in the loop (simulated MCU and drive) instead, and compares
     it with the Python simulation of the same loop.
@@ -129,6 +144,7 @@ claims:
   tolerance:
     rel: 0.25
   status: reproduced
+  evidence: simulation-vs-measurement
   note: 'SIMULATED, not measured: the thesis''s controller (Eq. (101)-(102), fixed point, 14-bit sensor)
     on our drive model; the tolerance is the thesis''s "approximately".  Of the size measured, and the
     cause is identified: the velocity loop hunts in a saturated limit cycle (drive at +-5 V in 70 % of
@@ -138,3 +154,55 @@ claims:
     count per tick of speed quantization is 53 V at the gain of 110.  With the printed inertia and an
     ideal sensor the same run tracks to 0.3 mrad.  simulate_cascade of the same loop: 7.0 mrad.  Depends
     on the reconstructed d5 through the mean link inertia.'
+- id: ch6.fig6_5.z_joints
+  source: §6.3, Fig. 6.5
+  quantity: 'the two joints whose motion contributes most to the z motion of the resolved-rate helix (joint
+    numbers, ascending): ''the joints 2 and 5 are in use for the major movement of the z-axis'''
+  unit: '-'
+  kind: number
+  thesis:
+  - 2
+  - 5
+  ours:
+  - 2.0
+  - 4.0
+  tolerance:
+    abs: 0
+  status: deviates
+  evidence: independent
+  note: 'Joints 2 and 4 carry the z motion in every one of the eight inverse-kinematics branches of the
+    start pose (printed in the cell). Joint 5 cannot: its axis passes through the wrist point and the
+    tool transform is a pure rotation (§2.2), so the position columns of the Jacobian for joints 5 and
+    6 are zero at every pose (checked along the run). The thesis''s ''2 and 5'' would need a tool point
+    off the wrist, which Table 2.1 and §2.2 exclude. Cause of the printed ''5'' not found: it is not a
+    property of this arm in any configuration.'
+- id: ch6.fig6_6.degrees
+  source: §6.4, p. 59
+  quantity: end of the simulated test trajectory in degrees ('0[rad] to 0.5[rad] (0[Deg] to 30[deg])')
+  unit: deg
+  kind: number
+  thesis: 30
+  ours: 28.6478897565
+  tolerance:
+    abs: 0.5
+  status: deviates
+  evidence: independent
+  note: 0.5 rad is 28.65 deg; the text rounds it to 30 deg. The simulation uses the radian value (0.5
+    rad).
+- id: ch6.fig6_8.degrees
+  source: §6.4, p. 60
+  quantity: start and end of the measured test trajectory in degrees ('0.0175[rad] to 1[rad] (1[Deg] to
+    57[deg])')
+  unit: deg
+  kind: number
+  thesis:
+  - 1
+  - 57
+  ours:
+  - 1.00267614148
+  - 57.2957795131
+  tolerance:
+    abs: 0.5
+  status: reproduced
+  evidence: independent
+  note: 0.0175 rad = 1.003 deg and 1 rad = 57.30 deg.

@@ -2,14 +2,14 @@
 and the same discrete cascaded loop in Python (§6.4, Fig. 6.8).
 
 The firmware (``firmware/``) runs Eq. (101)-(102) in fixed point on 14-bit sensor readings and
-writes 12-bit DAC codes; the harness steps the drives of :func:`mbotlib.controller.sim.harness_drives`.
+writes 12-bit DAC codes; the harness steps the drives of
+:func:`mbotlib.controller.sim.harness_drives`.
 :func:`firmware_loop` runs the identical loop in Python -- the same drive and friction model
 (:class:`mbotlib.drive.DriveStepper`, same step), the firmware's coefficients and velocity
 filter read from ``coefficients.h``, its anti-windup, its 14-bit quantization, its sampling-to-
 output delay, and exactly the reference its streamed segments produce
 (:func:`stream_reference`) -- in floating point.
 
-* :func:`firmware_constants`: the numbers of ``firmware/mbot/src/core/coefficients.h``;
 * :func:`firmware_cascade`, :func:`firmware_velocity_filter`: the firmware's controller;
 * :func:`stream_knots`, :func:`stream_reference`: a trajectory as G7 segments, and what the
   firmware makes of them (an exact integer replica);
@@ -20,22 +20,27 @@ output delay, and exactly the reference its streamed segments produce
 from __future__ import annotations
 
 import math
-import re
+from collections.abc import Sequence
 from dataclasses import dataclass
-from functools import cache
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .. import control
+from .. import control, redesign
+from ..drive import Drive
 from . import protocol
 from .client import MBot
-from ..drive import Drive
-from .sim import F_CPU, FIRMWARE_DIR, PLANT_STEP, SUPPLY_VOLTAGE, Trace
+from .firmware import (
+    SUPPLY_VOLTAGE,
+    clock_hz,
+    dac_volts,
+    firmware_constants,
+    sensor_counts,
+    sub_counts_per_turn,
+)
+from .sim import PLANT_STEP, Trace
 
 Array = NDArray[np.float64]
-
-COEFFICIENTS_H = FIRMWARE_DIR / "mbot" / "src" / "core" / "coefficients.h"
 
 #: How closely the firmware in the loop and :func:`firmware_loop` must agree on a trajectory:
 #: max and RMS of the angle difference [rad].  They run the same equations, one in fixed point
@@ -49,31 +54,24 @@ AGREEMENT_TOLERANCE = 6e-3
 AGREEMENT_RMS = 2.5e-3
 
 
-@cache
-def firmware_constants() -> dict[str, float]:
-    """The literal constants of ``coefficients.h`` (``constexpr ... kName = <number>;``), so
-    that the Python model uses the firmware's numbers, not copies of them."""
-    pattern = re.compile(r"constexpr\s+\w+\s+(k\w+)\s*=\s*([-+]?[0-9.]+(?:e[-+]?\d+)?)[fuUL]*\s*;")
-    return {name: float(value) for name, value in pattern.findall(COEFFICIENTS_H.read_text())}
+def _design(controller: str) -> redesign.Design:
+    designs = {"thesis": redesign.thesis_design, "redesign": redesign.design}
+    if controller not in designs:
+        raise ValueError(f"controller must be one of {tuple(designs)}, got {controller!r}")
+    return designs[controller]()
 
 
-def firmware_cascade() -> control.Cascade:
-    """The firmware's controllers: Eq. (101) with the printed coefficients it uses (110, 0.9521,
-    0.9952) at 800 µs, Eq. (102) (112.26) at 3.2 ms."""
-    c = firmware_constants()
-    inner, outer = c["kInnerPeriodUs"] * 1e-6, c["kInnerPeriodUs"] * c["kOuterDivider"] * 1e-6
-    gain, zero, pole = c["kInnerGain"], c["kInnerZeroE4"] / 1e4, c["kInnerPoleE4"] / 1e4
-    velocity = control.DifferenceEquation((gain, -gain * zero), (1.0, -pole), inner).tf()
-    position = control.DifferenceEquation((c["kOuterGain"],), (1.0,), outer).tf()
-    return control.Cascade(velocity, position)
+def firmware_cascade(controller: str = "redesign") -> control.Cascade:
+    """The controllers the firmware's build runs: the design its generated gains come from
+    (``controller_gains.h``, checked against the design by ``tests/test_redesign.py``); for the
+    thesis's build Eq. (101) with the printed coefficients (110, 0.9521, 0.9952) at 800 µs and
+    Eq. (102) (112.26) at 3.2 ms."""
+    return _design(controller).cascade()
 
 
-def firmware_velocity_filter() -> control.VelocityFilter:
-    """The firmware's §5.4 filter: low-pass ``1 / 2^kVelocityLowPassShift``, mean of
-    ``2^kVelocityAverageShift`` samples."""
-    c = firmware_constants()
-    return control.VelocityFilter(low_pass=2.0 ** -c["kVelocityLowPassShift"],
-                                  average=int(2 ** c["kVelocityAverageShift"]))
+def firmware_velocity_filter(controller: str = "redesign") -> control.VelocityFilter:
+    """The firmware's §5.4 filter of that build (thesis: low-pass 1/2, mean of 4 samples)."""
+    return _design(controller).filter
 
 
 def sensor_resolution() -> float:
@@ -88,9 +86,6 @@ def outer_period() -> float:
 
 
 # --- streamed trajectories -------------------------------------------------------------
-
-SUB_COUNTS_PER_TURN = 2**22
-
 
 def _scale_rounded(value: int, numerator: int, denominator: int) -> int:
     """``round(value * numerator / denominator)``, half away from zero (robot.cpp)."""
@@ -167,7 +162,7 @@ def stream_reference(start_counts: int, knots_deg: ArrayLike, t_knots: ArrayLike
         target = end
     samples += [target] * (extra + 1)
     feedforward += [0] * (extra + 1)
-    unit = 2 * math.pi / SUB_COUNTS_PER_TURN
+    unit = 2 * math.pi / sub_counts_per_turn()
     velocity_unit = unit / (c["kInnerPeriodUs"] * 1e-6)
     n = len(samples)
     time = np.arange(n, dtype=np.float64) * period_us * 1e-6
@@ -179,22 +174,14 @@ def run_stream(port: str, t_knots: ArrayLike, knots_deg: ArrayLike, joint: int =
     """Stream knots for ``joint`` (the other joints hold) to the controller on ``port`` (the
     simulator's or the hardware's) through :class:`MBot`, wait until the controller has run
     every segment, and return its status then.  The first knot is where the joint is held."""
-    import time
-
     knots = np.asarray(knots_deg, dtype=float)
     with MBot(port, timeout=timeout) as bot:
         held = bot.status().targets
         q = np.repeat(held[None], knots.size, axis=0)
         q[:, joint - 1] = knots
         bot.stream(t_knots, q)
-        deadline = time.monotonic() + timeout
-        status = bot.status()
-        while status.queued:
-            if time.monotonic() > deadline:
-                raise TimeoutError(f"the stream did not finish within {timeout} s")
-            time.sleep(0.005)
-            status = bot.status()
-        return status
+        return bot.wait_for(lambda status: not status.queued, timeout, interval=0.005,
+                            what="the stream's end")
 
 
 # --- the two sides on one time base ----------------------------------------------------
@@ -231,7 +218,7 @@ def fil_response(trace: Trace, joint: int = 1) -> FilResponse:
     ticks = trace.tick_cycle[first:]
 
     def grid(cycles: NDArray[np.int64]) -> Array:  # the plant's step index (plant.c)
-        return np.floor(cycles / F_CPU / PLANT_STEP + 1e-9)
+        return np.floor(cycles / clock_hz() / PLANT_STEP + 1e-9)
 
     frames = trace.sensor[(trace.sensor[:, 1] == j) & (trace.sensor[:, 0] >= ticks[0])]
     dacs = trace.dac[(trace.dac[:, 1] == j) & (trace.dac[:, 0] >= ticks[0])]
@@ -242,20 +229,24 @@ def fil_response(trace: Trace, joint: int = 1) -> FilResponse:
     held = trace.sensor[(trace.sensor[:, 1] == j) & (trace.sensor[:, 0] < start)]
     t0 = grid(ticks[:1])[0] * PLANT_STEP
     return FilResponse(time=grid(ticks) * PLANT_STEP - t0, theta=trace.theta[first:, j],
-                       omega=trace.omega[first:, j], voltage_time=dacs[:, 0] / F_CPU - t0,
-                       voltage=(dacs[:, 2] - 2048.0) * SUPPLY_VOLTAGE / 2048, compute_delay=delay,
-                       theta0=float(trace.theta[first, j]), start_counts=int(held[-1, 2]) & 0x3FFF,
-                       counts=frames[:n, 2] & 0x3FFF, codes=dacs[:n, 2])
+                       omega=trace.omega[first:, j], voltage_time=dacs[:, 0] / clock_hz() - t0,
+                       voltage=dac_volts(dacs[:, 2]), compute_delay=delay,
+                       theta0=float(trace.theta[first, j]),
+                       start_counts=int(sensor_counts(held[-1, 2])),
+                       counts=sensor_counts(frames[:n, 2]), codes=dacs[:n, 2])
 
 
 def firmware_loop(drive: Drive, reference: StreamReference, theta0: float,
                   compute_delay: float, duration: float | None = None,
-                  step: float = PLANT_STEP, ideal_sensor: bool = False) -> control.CascadeResponse:
+                  step: float = PLANT_STEP, ideal_sensor: bool = False,
+                  controller: str = "redesign") -> control.CascadeResponse:
     """The firmware's loop in Python (:func:`mbotlib.control.simulate_cascade`): its
     coefficients, filter, anti-windup, 5 V supply, 14-bit sensor and delay, the drive model
     with friction, on the reference its segments produce; floating point throughout.
     ``ideal_sensor``: the exact angle and speed instead of the 14-bit angle and the §5.4
-    estimate from it (to tell the two causes of tracking error apart)."""
+    estimate from it (to tell the two causes of tracking error apart).  ``controller``: the
+    build's design (:func:`firmware_cascade`); the redesign's rounding of the position error to
+    whole counts is not modelled here."""
     t = reference.time
     if duration is not None:
         extra = max(0, int(round((duration - t[-1]) / outer_period())))
@@ -265,11 +256,12 @@ def firmware_loop(drive: Drive, reference: StreamReference, theta0: float,
     else:
         theta, omega = reference.theta, reference.omega
     return control.simulate_cascade(
-        drive, firmware_cascade(), t, theta, omega, feedforward=True,
+        drive, firmware_cascade(controller), t, theta, omega, feedforward=True,
         voltage_limit=SUPPLY_VOLTAGE, friction=True,
         angle_resolution=None if ideal_sensor else sensor_resolution(),
         velocity_from_angle=not ideal_sensor,
-        velocity_filter=None if ideal_sensor else firmware_velocity_filter(), anti_windup=True,
+        velocity_filter=None if ideal_sensor else firmware_velocity_filter(controller),
+        anti_windup=True,
         compute_delay=compute_delay, theta0=theta0, step=step)
 
 
@@ -295,3 +287,98 @@ def replay_plant(drive: Drive, fil: FilResponse, step: float = PLANT_STEP) -> Ar
             n += 1
         out[i] = stepper.theta
     return out
+
+
+# --- settling after a step of all six joints (Chapter 8) ----------------------------------
+
+@dataclass(frozen=True)
+class StepSettling:
+    """A ``G3`` step of all six joints on the firmware in the loop, from the plant's angles in the
+    harness trace, per joint in sensor counts: the final error against the target, the
+    peak-to-peak over the last ``window`` seconds (a limit cycle if above 2), and the overshoot
+    past the target; and the settling time [s] into the band of 2 % of the step or one count,
+    whichever is wider, from the start of the run (an upper bound: it includes the command's
+    transmission, under 3 ms)."""
+
+    final_error: Array
+    peak_to_peak: Array
+    overshoot: Array
+    settling_time: Array
+    time: Array            # the sampling instants [s]
+    error: Array           # (n, 6) plant angle minus target [counts]
+
+
+def step_settling(start_deg: ArrayLike, target_deg: ArrayLike, duration: float = 4.0,
+                  window: float = 1.0, controller: str = "redesign",
+                  drives: Sequence[Drive] | None = None) -> StepSettling:
+    """Run the step from ``start_deg`` to ``target_deg`` (six angles each) for ``duration``
+    simulated seconds with the ``controller`` build and measure it (:class:`StepSettling`)."""
+    from . import sim
+
+    start, target = np.asarray(start_deg, dtype=float), np.asarray(target_deg, dtype=float)
+    if start.shape != (6,) or target.shape != (6,):
+        raise ValueError("start_deg and target_deg are six joint angles each")
+    run = sim.run_script([protocol.all_joints_command(target) + "\n"], pose=start.tolist(),
+                         trace=True,
+                         quiet_ms=duration * 1e3, controller=controller, drives=drives)
+    assert run.trace is not None
+    count = sensor_resolution()
+    error = (run.trace.theta - np.radians(target)) / count
+    last = run.trace.tick_time >= run.trace.tick_time[-1] - window
+    direction = np.sign(target - start)
+    overshoot = np.maximum(0.0, (error * direction).max(axis=0))
+    band = np.maximum(0.02 * np.abs(np.radians(target - start)) / count, 1.0)
+    outside = np.abs(error) > band
+    time = run.trace.tick_time
+    # nan where the joint is still outside the band at the end
+    settling = np.array([np.nan if outside[-1, j] else
+                         time[np.nonzero(outside[:, j])[0][-1] + 1] if outside[:, j].any()
+                         else time[0] for j in range(6)])
+    return StepSettling(error[-1], np.ptp(error[last], axis=0), overshoot, settling, time, error)
+
+
+@dataclass(frozen=True)
+class Tracking:
+    """Joint 1 following the Fig. 6.8 LSPB on the firmware in the loop: the sampling instants from
+    the stream's first sample [s], the plant angle and the set path there [rad]."""
+
+    time: Array
+    theta: Array
+    set_path: Array
+
+    @property
+    def error(self) -> Array:
+        return self.set_path - self.theta
+
+
+def fig_6_8_tracking(controller: str = "redesign", duration: float = 1.0, points: int = 40,
+                     hold: float = 0.1, dwell: float = 0.5) -> Tracking:
+    """§6.4's test (Fig. 6.8): joint 1 from 1° to 57° (``lspb_test_hw``) along an LSPB of
+    ``duration`` streamed as ``points`` G7 segments after a ``hold``, then a ``dwell``; run in the
+    harness's deterministic mode (the Chapter 6 notebook streams the same knots through MBot)."""
+    from ..data import scalar
+    from ..trajectory import lspb
+    from . import sim
+
+    start_deg, end_deg = (float(v) for v in np.asarray(scalar("lspb_test_hw").value))
+    t_knots, knots = stream_knots(duration, math.radians(start_deg), math.radians(end_deg),
+                                  points, t_hold=hold)
+    lspb_start, lspb_duration = t_knots[1], t_knots[-1] - t_knots[1]
+    t_knots, knots = np.append(t_knots, t_knots[-1] + dwell), np.append(knots, knots[-1])
+    knots_deg = np.degrees(knots)
+    script = []
+    for k in range(1, len(t_knots)):
+        q = [0.0] * 6
+        q[0] = knots_deg[k]
+        script.append(protocol.segment_command(q, t_knots[k] - t_knots[k - 1],
+                                               more=k < len(t_knots) - 1) + "\n")
+    run = sim.run_script(script, pose=[start_deg, 0, 0, 0, 0, 0], trace=True, quiet_ms=300.0,
+                         controller=controller)
+    assert run.trace is not None
+    response = fil_response(run.trace, 1)
+    reference = stream_reference(response.start_counts, knots_deg, t_knots)
+    window = response.time <= reference.time[-1]
+    t = response.time[window]
+    path = lspb(math.radians(start_deg), math.radians(end_deg), lspb_duration,
+                np.clip(t - lspb_start, 0, lspb_duration)).position[:, 0]
+    return Tracking(t, response.theta[window], path)

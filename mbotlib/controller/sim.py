@@ -1,10 +1,10 @@
 """The robot controller firmware on a simulated ATmega328P (simavr), for notebooks and tests.
 
-:class:`Simulator` builds the firmware and the harness when needed (``make -C firmware sim``),
-starts the harness on a pty and yields the port path, so that code is the same for the
-hardware and the simulation::
+:class:`Simulator` builds the firmware and the harness when needed (``make -C firmware sim``)
+and starts the harness on a pty; its ``port`` is the path to open, so that code is the same for
+the hardware and the simulation::
 
-    with Simulator() as port, MBot(port) as bot:
+    with Simulator() as simulator, MBot(simulator.port) as bot:
         bot.status()
 
 :func:`run_script` runs the harness in its deterministic stdin/stdout mode: the replies and the
@@ -33,24 +33,19 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from . import protocol
-from ..data import scalar
 from ..drive import Drive, DriveStepper, identified_parameters
 from ..dynamics import mean_joint_inertia
+from . import protocol
+from .firmware import FIRMWARE_DIR, SUPPLY_VOLTAGE, clock_hz, dac_volts
 
-FIRMWARE_DIR = Path(__file__).resolve().parents[2] / "firmware"
 BUILD_DIR = FIRMWARE_DIR / "build"
 ELF = BUILD_DIR / "mbot.elf"
 HARNESS = BUILD_DIR / "mbot_sim"
 SIZE_FILE = BUILD_DIR / "size.txt"
 PLANTS = ("drive", "hold")
 SENSOR_FAULTS = ("parity", "flag", "disconnect")
-#: The simulated MCU's clock [Hz] (the harness's F_CPU).
-F_CPU = 16_000_000
 #: The plant's integration step [s]: 80 steps per 800 µs control period.
 PLANT_STEP = 10e-6
-#: The supply that bounds the drive voltage [V] (§5.3).
-SUPPLY_VOLTAGE = scalar("drive_supply_voltage").si
 
 
 class SimulatorError(RuntimeError):
@@ -63,23 +58,36 @@ def _sources() -> list[Path]:
     return [p for pattern in patterns for p in FIRMWARE_DIR.glob(pattern)]
 
 
-def build_firmware() -> Path:
-    """Build the ELF and the harness unless they are newer than every source; returns the ELF.
+#: The joint controllers the firmware builds with (``make CONTROLLER=...``): the redesign of
+#: Chapter 8 (:mod:`mbotlib.redesign`, the default build) and the thesis's D1/D2 (Chapters 5-6).
+CONTROLLERS = ("redesign", "thesis")
+
+
+def build_firmware(controller: str = "redesign") -> Path:
+    """Build the ELF (with ``controller``'s gains) and the harness unless they are newer than
+    every source; returns the ELF.
 
     A file lock makes concurrent callers (pytest-xdist workers, notebooks) build once.
     """
-    BUILD_DIR.mkdir(exist_ok=True)
+    if controller not in CONTROLLERS:
+        raise ValueError(f"controller must be one of {CONTROLLERS}, got {controller!r}")
+    build = BUILD_DIR if controller == CONTROLLERS[0] else BUILD_DIR / controller
+    build.mkdir(parents=True, exist_ok=True)
+    elf = build / ELF.name
     with open(BUILD_DIR / ".build.lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
-        outputs = (ELF, HARNESS, SIZE_FILE)
+        outputs = (elf, HARNESS, SIZE_FILE)
         newest = max(p.stat().st_mtime for p in _sources())
         if all(p.exists() and p.stat().st_mtime >= newest for p in outputs):
-            return ELF
+            return elf
         result = subprocess.run(["make", "-C", str(FIRMWARE_DIR), "all", "sim"],
                                 capture_output=True, text=True)
+        if result.returncode == 0 and controller != CONTROLLERS[0]:
+            result = subprocess.run(["make", "-C", str(FIRMWARE_DIR), f"CONTROLLER={controller}",
+                                     "all"], capture_output=True, text=True)
         if result.returncode != 0:
             raise SimulatorError(f"building the firmware failed:\n{result.stdout}\n{result.stderr}")
-    return ELF
+    return elf
 
 
 def firmware_size() -> dict[str, int]:
@@ -107,7 +115,8 @@ def write_plant_file(path: str | os.PathLike[str], drives: Sequence[Drive] | Non
         raise ValueError(f"the harness has 6 drives, got {len(drives)}")
     if not (math.isfinite(step) and step > 0):
         raise ValueError(f"step must be a positive time, got {step!r}")
-    lines = ["# mbot_sim plant parameters, written by mbotlib.controller.sim.write_plant_file from data/",
+    lines = ["# mbot_sim plant parameters, written by mbotlib.controller.sim.write_plant_file "
+             "from data/",
              "# (mbotlib.drive: Table 5.1 identified from Appendix A, Eq. (84); do not edit)",
              f"step {step!r}", f"supply {SUPPLY_VOLTAGE!r}"]
     for j, drive in enumerate(drives, start=1):
@@ -115,12 +124,19 @@ def write_plant_file(path: str | os.PathLike[str], drives: Sequence[Drive] | Non
             raise ValueError("the harness steps the full drive model (inductance=True)")
         ad, bd, decay = DriveStepper(drive, step, friction=friction).discretization()
         p = drive.params
+        # float(): a NumPy scalar's repr is not a number the harness reads
+        f = {k: repr(float(v)) for k, v in (("R_a", p.R_a), ("L_a", p.L_a), ("J_m", p.J_m),
+                                             ("B_T", p.B_T), ("J_t", drive.J_t),
+                                             ("load", drive.load_inertia), ("k_m", p.k_m),
+                                             ("K_r", p.K_r), ("coulomb", p.tau_T_dry),
+                                             ("breakaway", p.breakaway_torque),
+                                             ("decay", decay))}
         lines += [f"joint {j}",
-                  f"# R_a {p.R_a!r} L_a {p.L_a!r} J_m {p.J_m!r} B_T {p.B_T!r} J_t {drive.J_t!r}",
-                  f"load_inertia {drive.load_inertia!r}", f"friction {int(friction)}",
-                  f"k_m {p.k_m!r}", f"R_a {p.R_a!r}", f"K_r {p.K_r!r}",
-                  f"coulomb {p.tau_T_dry!r}", f"breakaway {p.breakaway_torque!r}",
-                  f"decay {decay!r}", "ad " + " ".join(repr(float(v)) for v in ad.ravel()),
+                  f"# R_a {f['R_a']} L_a {f['L_a']} J_m {f['J_m']} B_T {f['B_T']} J_t {f['J_t']}",
+                  f"load_inertia {f['load']}", f"friction {int(friction)}",
+                  f"k_m {f['k_m']}", f"R_a {f['R_a']}", f"K_r {f['K_r']}",
+                  f"coulomb {f['coulomb']}", f"breakaway {f['breakaway']}",
+                  f"decay {f['decay']}", "ad " + " ".join(repr(float(v)) for v in ad.ravel()),
                   "bd " + " ".join(repr(float(v)) for v in bd.ravel())]
     path = Path(path)
     path.write_text("\n".join(lines) + "\n")
@@ -140,21 +156,22 @@ class Trace:
     reset: NDArray[np.int64]          # (r, 3) cycle, joint 0..5, command
     outer: NDArray[np.int64]          # (p,) cycles at which an outer period starts (probe PB1)
     stream: NDArray[np.int64]         # (s, 2) cycle, level of "a streamed segment runs" (PC1)
+    received: NDArray[np.int64]       # (u, 3) cycle a host byte completed on the line, byte, lost
 
     @property
     def tick_time(self) -> NDArray[np.float64]:
-        return self.tick_cycle / F_CPU
+        return self.tick_cycle / clock_hz()
 
     def voltage(self, channel: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """The drive voltage of ``channel`` as written: (update times [s], volts)."""
         rows = self.dac[self.dac[:, 1] == channel]
-        return rows[:, 0] / F_CPU, (rows[:, 2] - 2048.0) * SUPPLY_VOLTAGE / 2048.0
+        return rows[:, 0] / clock_hz(), dac_volts(rows[:, 2])
 
 
 def read_trace(path: str | os.PathLike[str]) -> Trace:
     """Parse a harness trace file."""
     ticks: list[list[float]] = []
-    events: dict[str, list[list[int]]] = {"s": [], "d": [], "r": [], "o": [], "q": []}
+    events: dict[str, list[list[int]]] = {"s": [], "d": [], "r": [], "o": [], "q": [], "u": []}
     for line in Path(path).read_text().splitlines():
         if not line or line.startswith("#"):
             continue
@@ -168,7 +185,7 @@ def read_trace(path: str | os.PathLike[str]) -> Trace:
     t = np.array(ticks).reshape(-1, 13)
     e = {k: np.array(v, dtype=np.int64).reshape(-1, 3) for k, v in events.items()}
     return Trace(t[:, 0].astype(np.int64), t[:, 1:7], t[:, 7:13], e["s"], e["d"], e["r"],
-                 e["o"][:, 0], e["q"][:, [0, 2]])
+                 e["o"][:, 0], e["q"][:, [0, 2]], e["u"])
 
 
 def _options(plant: str, pose: Sequence[float] | None, sensor_offset: Sequence[float] | None,
@@ -198,22 +215,27 @@ def _options(plant: str, pose: Sequence[float] | None, sensor_offset: Sequence[f
 
 
 class Simulator:
-    """The simulated controller on a pty: ``with Simulator() as port: ...``.
+    """The simulated controller on a pty: ``with Simulator() as simulator: MBot(simulator.port)``.
 
-    ``eeprom`` is the file that persists the EEPROM (a fresh temporary one by default);
-    :meth:`restart` power-cycles the controller with the same EEPROM.  After the ``with``
-    block, :attr:`report` holds the harness's counters (simulated time, UART bytes, probe-pin
-    cycle counts of the control tick) and, with ``trace=True``, :attr:`trace` what it recorded.
+    The ``with`` block stops the harness however it ends.  ``eeprom`` is the file that persists
+    the EEPROM (a fresh temporary one by default; the harness writes it before it forwards the
+    reply that follows a change); :meth:`restart` power-cycles the controller with the same
+    EEPROM, :meth:`kill` cuts its power.  After the ``with`` block, :attr:`report` holds the
+    harness's counters (simulated time, UART bytes, probe-pin cycle counts of the control tick)
+    and, with ``trace=True``, :attr:`trace` what it recorded.
     ``speed`` throttles to that multiple of real time (default: as fast as the host allows).
     ``sensor_faults`` are ``(joint, kind, from_ms[, duration_ms])``; ``drives`` replaces
-    :func:`harness_drives`.
+    :func:`harness_drives`; ``controller`` the firmware build (:data:`CONTROLLERS`).
     """
 
     def __init__(self, eeprom: str | os.PathLike[str] | None = None, plant: str = "drive",
                  pose: Sequence[float] | None = None, sensor_offset: Sequence[float] | None = None,
                  sensor_faults: Iterable[tuple] = (), speed: float | None = None,
                  drives: Sequence[Drive] | None = None, trace: bool = False,
-                 start_timeout: float = 10.0) -> None:
+                 start_timeout: float = 10.0, controller: str = "redesign") -> None:
+        if controller not in CONTROLLERS:
+            raise ValueError(f"controller must be one of {CONTROLLERS}, got {controller!r}")
+        self.controller = controller
         self._scratch = tempfile.TemporaryDirectory(prefix="mbot-sim-")
         scratch = Path(self._scratch.name)
         plant_file = write_plant_file(scratch / "plant.txt", drives) if plant == "drive" else None
@@ -231,7 +253,7 @@ class Simulator:
     def start(self) -> str:
         if self._process is not None:
             raise SimulatorError("the simulator is already running")
-        elf = build_firmware()
+        elf = build_firmware(self.controller)
         report = Path(self._scratch.name) / "report.json"
         report.unlink(missing_ok=True)
         self._report_path = report
@@ -255,10 +277,14 @@ class Simulator:
         return stream.readline().decode().strip() if ready else ""
 
     def stop(self) -> None:
+        """End the harness (it exits at the end of its stdin) and collect its report and trace."""
         if self._process is None:
             return
         assert self._process.stdin is not None
-        self._process.stdin.close()  # the harness exits at the end of its stdin
+        try:
+            self._process.stdin.close()
+        except BrokenPipeError:  # (it is gone already: killed)
+            pass
         try:
             self._process.wait(timeout=10)
         except subprocess.TimeoutExpired:
@@ -274,13 +300,21 @@ class Simulator:
         if trace.exists():
             self.trace = read_trace(trace)
 
+    def kill(self) -> None:
+        """A power cut: SIGKILL, no orderly exit (what the EEPROM file holds is what survives).
+        :meth:`stop` then cleans up (no report is written)."""
+        if self._process is not None:
+            self._process.kill()
+            self._process.wait()
+
     def restart(self) -> str:
         """Power-cycle: stop, and start again with the same EEPROM file; returns the new port."""
         self.stop()
         return self.start()
 
-    def __enter__(self) -> str:
-        return self.start()
+    def __enter__(self) -> Simulator:
+        self.start()
+        return self
 
     def __exit__(self, *exc: object) -> None:
         self.stop()
@@ -341,14 +375,16 @@ def run_script(commands: Iterable[str], plant: str = "drive",
                sensor_faults: Iterable[tuple] = (),
                eeprom: str | os.PathLike[str] | None = None, quiet_ms: float = 20.0,
                drives: Sequence[Drive] | None = None, trace: bool = False,
-               max_ms: float | None = None, timeout: float = 120.0) -> ScriptRun:
+               max_ms: float | None = None, timeout: float = 120.0,
+               controller: str = "redesign") -> ScriptRun:
     """Run commands through the harness's stdin/stdout mode; deterministic, cycle exact.
 
     Each command is sent after the reply to the previous one (or ``quiet_ms`` of simulated
     silence, for input that gets no reply: a real-time byte followed by a newline, ``"!\n"``,
-    is sent alone and is followed by ``quiet_ms`` of simulated time).
+    is sent alone and is followed by ``quiet_ms`` of simulated time).  ``controller`` picks the
+    firmware build (:data:`CONTROLLERS`).
     """
-    elf = build_firmware()
+    elf = build_firmware(controller)
     with tempfile.TemporaryDirectory(prefix="mbot-script-") as scratch:
         report = Path(scratch) / "report.json"
         plant_file = write_plant_file(Path(scratch) / "plant.txt", drives) if plant == "drive" \
