@@ -9,7 +9,7 @@ One concept per module:
   ``dynamics``, ``trajectory``;
 * Chapter 3: ``registration``;
 * Chapter 4 and Appendix A: ``identification``, ``drive``, ``control``;
-* Chapter 6: ``resolved_rate``; ``runtime`` (allocator setting).
+* Chapter 6: ``resolved_rate``; ``runtime`` (an opt-in allocator setting).
 
 Two layers sit on top of these and are never imported by them:
 

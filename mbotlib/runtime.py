@@ -1,13 +1,12 @@
-"""Process-level settings that make the batched kernels fast.
+"""An opt-in, process-wide allocator setting (glibc), for scripts that want every microsecond.
 
-The batched kernels (``fkine``, ``jacobian``, ``ikine``, ``rnea`` on ``(N, 6)``) create many
-short-lived temporaries of ``N`` floats.  By default glibc returns freed heap memory to the
-operating system as soon as more than 128 kB is free at the top of the heap, so the next
-temporary page-faults fresh memory; that roughly doubles the time of a 10,000-pose call.
-:func:`tune_allocator` raises glibc's trim and mmap thresholds so that freed memory is kept
-for reuse.  It changes only how much freed memory the process holds on to (at most the
-thresholds set), not any result; :func:`mbotlib.presentation.plotting.setup_notebook` and the benchmarks
-call it, and scripts may.
+The batched kernels evaluate in cache-sized chunks into preallocated work rows, so they are
+fast in a process that only imports ``mbotlib``; importing changes no global state.
+:func:`tune_allocator` additionally raises glibc's trim and mmap thresholds, so that memory a
+call frees is kept for the next instead of being returned to the operating system and
+page-faulted back.  It changes only how much freed memory the process keeps (at most the
+thresholds set), never a result, and it affects the whole process: nothing in ``mbotlib``
+calls it.  ``benchmarks/run.py`` reports the kernels with and without it.
 """
 
 from __future__ import annotations

@@ -12,7 +12,6 @@ import numpy as np
 from IPython.display import Markdown
 
 from ..data import load_equations, load_table
-from ..runtime import tune_allocator
 
 #: Colours used consistently across the book: thesis values, ours, measured, simulated.
 COLORS = {"thesis": "#1f77b4", "ours": "#d62728", "measured": "#2ca02c", "simulated": "#9467bd",
@@ -20,9 +19,7 @@ COLORS = {"thesis": "#1f77b4", "ours": "#d62728", "measured": "#2ca02c", "simula
 
 
 def setup_notebook() -> None:
-    """Deterministic printing, a consistent figure style, and the fast allocator setting
-    (:func:`mbotlib.runtime.tune_allocator`) for the book's notebooks."""
-    tune_allocator()
+    """Deterministic printing and a consistent figure style for the book's notebooks."""
     np.set_printoptions(precision=6, suppress=True, linewidth=100)
     mpl.rcParams.update({
         "figure.figsize": (7.0, 4.2),
