@@ -26,6 +26,7 @@ book: venv
 test: venv
 	$(MAKE) -C firmware test
 	$(PY) -m pytest -n 2 tests
+	$(PY) benchmarks/run.py --quick
 	$(PY) -m pytest -n 2 --dist loadfile --nbval-lax --nbval-current-env -p no:randomly notebooks
 	$(MAKE) --no-print-directory book
 	$(PY) -m pytest tests/browser

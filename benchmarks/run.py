@@ -63,19 +63,24 @@ def measure(quick: bool) -> list[dict]:
     def pin_rnea(qs, qds, qdds):
         return [pin.rnea(model, data, a, b, c) for a, b, c in zip(qs, qds, qdds, strict=True)]
 
-    rows = []
-    for n in SIZES:
-        one = n == 1
-        x, xd, xdd, t = (q[0], qd[0], qdd[0], poses[0]) if one else (q[:n], qd[:n], qdd[:n],
-                                                                    poses[:n])
-        cases = {
+    def cases(n: int) -> dict:
+        """The timed calls at batch size ``n``: mbotlib once (on a ``(6,)`` vector for
+        N = 1), pinocchio in a loop."""
+        if n == 1:
+            x, xd, xdd, t = q[0], qd[0], qdd[0], poses[0]
+        else:
+            x, xd, xdd, t = q[:n], qd[:n], qdd[:n], poses[:n]
+        return {
             "fkine": (lambda: kinematics.fkine(x, tool=True), lambda: pin_fk(q[:n])),
             "jacobian": (lambda: kinematics.jacobian(x), lambda: pin_jacobian(q[:n])),
             "rnea": (lambda: dynamics.rnea(x, xd, xdd),
                      lambda: pin_rnea(q[:n], qd[:n], qdd[:n])),
             "ikine (8 branches)": (lambda: kinematics.ikine(t), None),
         }
-        for task, (ours, reference) in cases.items():
+
+    rows = []
+    for n in SIZES:
+        for task, (ours, reference) in cases(n).items():
             t_ours, t_ref = best_per_pose(ours, reference, n, quick)
             rows.append({"task": task, "n": n, "ours": t_ours, "pinocchio": t_ref})
     return rows
@@ -85,13 +90,16 @@ def best_per_pose(ours, reference, n: int, quick: bool) -> tuple[float, float | 
     """Best time per pose [us] of each function, the two timed in turns."""
     budget = 0.002 if quick else 0.02          # seconds per timed repeat
     repeats = 2 if quick else 9
+    def seconds(function, number: int) -> float:
+        return timeit.timeit(function, number=number, timer=time.process_time) / number
+
     ours()
-    number = max(1, int(budget / max(timeit.timeit(ours, number=1, timer=time.process_time), 1e-7)))
+    number = max(1, int(budget / max(seconds(ours, 1), 1e-7)))
     best_ours, best_ref = np.inf, np.inf
     for _ in range(repeats):
-        best_ours = min(best_ours, timeit.timeit(ours, number=number, timer=time.process_time) / number)
+        best_ours = min(best_ours, seconds(ours, number))
         if reference is not None:
-            best_ref = min(best_ref, timeit.timeit(reference, number=number, timer=time.process_time) / number)
+            best_ref = min(best_ref, seconds(reference, number))
     scale = 1e6 / n
     return best_ours * scale, (best_ref * scale if reference is not None else None)
 

@@ -19,15 +19,14 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cache
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _components as _c
+from . import _ikine
 from ._components import Component, Vec
 from .data import load_table, scalar
-from . import _ikine
 from .transforms import is_rigid_transform, rot_x, rp_to_trans, trans_inv, wrap_angle
 
 Array = NDArray[np.float64]

@@ -8,10 +8,10 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-Array = NDArray[np.float64]
-
 from .kinematics import MDHModel, UnreachableError, check_ik_structure, fkine, mbot
 from .transforms import wrap_angle
+
+Array = NDArray[np.float64]
 
 
 def _wrist_solutions(points: ArrayLike, model: MDHModel, samples: int):  # noqa: ANN202

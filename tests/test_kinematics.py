@@ -210,8 +210,9 @@ def test_wrist_ikine_places_the_wrist_and_nearest_solution_picks_the_closest():
     assert solutions.shape == (20, 182, 4)
     for point, found in zip(points, solutions, strict=True):
         found = found[np.isfinite(found).all(axis=1)]
-        assert len(found) and kinematics.within_limits(np.c_[found, np.zeros((len(found), 2))]).all()
-        placed = kinematics.fkine(np.c_[found, np.zeros((len(found), 2))])[:, :3, 3]
+        full = np.c_[found, np.zeros((len(found), 2))]
+        assert len(found) and kinematics.within_limits(full).all()
+        placed = kinematics.fkine(full)[:, :3, 3]
         np.testing.assert_allclose(placed, np.broadcast_to(point, placed.shape), atol=1e-12)
     picked = workspace.nearest_wrist_solution(points[0], q[0])
     np.testing.assert_allclose(kinematics.fkine(picked)[:3, 3], points[0], atol=1e-12)
