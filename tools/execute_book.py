@@ -54,6 +54,19 @@ def toc_notebooks() -> list[Path]:
             if (ROOT / f"{doc}.ipynb").is_file()]
 
 
+def print_times(cache, notebooks: list[str]) -> None:  # noqa: ANN001
+    """Execution time of each notebook, slowest first, as the cache recorded it (the report's
+    execution table shows the same numbers)."""
+    times = []
+    for uri in notebooks:
+        record = cache.get_cached_project_nb(uri)
+        seconds = record.data.get("execution_seconds") if record is not None else None
+        times.append((seconds if seconds is not None else -1.0, Path(uri).name))
+    for seconds, name in sorted(times, reverse=True):
+        shown = f"{seconds:6.1f} s" if seconds >= 0 else "     -  "
+        print(f"execute_book: {shown}  {name}")
+
+
 def main() -> int:
     config = yaml.safe_load((ROOT / "_config.yml").read_text(encoding="utf-8"))["execute"]
     cache_dir = ROOT / config["cache"]
@@ -87,6 +100,7 @@ def main() -> int:
     for uri in failed:
         record = cache.get_project_record(uri)
         print(f"execute_book: {uri} failed\n{record.traceback or ''}", file=sys.stderr)
+    print_times(cache, notebooks)
     print(f"execute_book: {len(result.succeeded)} executed, {len(failed)} failed, "
           f"{len(notebooks) - len(result.succeeded) - len(failed)} from the cache")
     return 1 if failed else 0
