@@ -75,7 +75,7 @@ def cross(a: Vec, b: Vec) -> Vec:
             sub(mul(a[0], b[1]), mul(a[1], b[0])))
 
 
-def matvec(rows: tuple[tuple[float, float, float], ...], v: Vec) -> Vec:
+def matvec(rows: Sequence[Sequence[float]], v: Vec) -> Vec:
     """A constant 3×3 matrix (rows of floats) times ``v``."""
     return tuple(add(*(mul(row[j], v[j]) for j in range(3))) for row in rows)  # type: ignore[return-value]
 
@@ -103,7 +103,7 @@ _OPS = {"+": "add", "-": "subtract", "*": "multiply"}
 class _Tape:
     def __init__(self) -> None:
         self.lines: list[tuple[str, str, str, str]] = []   # (name, op, left, right)
-        self.memo: dict[tuple[str, str, str], str] = {}
+        self.memo: dict[tuple[str, ...], str] = {}
 
     def emit(self, op: str, left: str, right: str) -> str:
         key = (op, *sorted((left, right))) if op in "+*" else (op, left, right)
@@ -263,8 +263,8 @@ def cos_sin_rows(angles: NDArray[np.float64], rows: NDArray[np.float64]) -> None
     np.subtract(cos, 1.0, cos)
 
 
-def shifted_cos_sin(ct: Sequence[Component], st: Sequence[Component], offsets: Sequence[float]
-                    ) -> tuple[list[Component], list[Component]]:
+def shifted_cos_sin(ct: Sequence[Component], st: Sequence[Component],
+                    offsets: NDArray[np.float64]) -> tuple[list[Component], list[Component]]:
     """``cos`` and ``sin`` of ``q_i + offset_i`` from those of ``q_i``: the angle-sum identities
     with the constants folded, so an offset of a multiple of pi/2 costs nothing."""
     co = [exact(math.cos(o)) for o in offsets]

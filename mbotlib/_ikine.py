@@ -129,7 +129,7 @@ def solve_one(t06: list[list[float]], a3: float, d5: float) -> Array:
     c4 = min(1.0, max(-1.0, c4))
     s4 = sqrt(1.0 - c4 * c4)
     if not reach or s4 <= SINGULAR or abs(pz / (-a3 * s4)) > 1.0 + 1e-12:
-        return np.fromiter(out, float, N_BRANCHES * N_JOINTS).reshape(N_BRANCHES, N_JOINTS)
+        return np.fromiter(out, np.float64, N_BRANCHES * N_JOINTS).reshape(N_BRANCHES, N_JOINTS)
     s5 = min(1.0, max(-1.0, pz / (-a3 * s4)))
     c5 = sqrt(1.0 - s5 * s5)
     k1, k2 = d5 + a3 * c4, a3 * s4 * c5
@@ -167,4 +167,4 @@ def solve_one(t06: list[list[float]], a3: float, d5: float) -> Array:
         out[j:j + 12] = (f1, f2, f3, -theta4, f5, theta6, f1 - pi if f1 > 0 else f1 + pi,
                          pi - f2 if f2 > 0 else -pi - f2, f3 - pi if f3 > 0 else f3 + pi,
                          -theta4, f5, theta6)
-    return np.fromiter(out, float, N_BRANCHES * N_JOINTS).reshape(N_BRANCHES, N_JOINTS)
+    return np.fromiter(out, np.float64, N_BRANCHES * N_JOINTS).reshape(N_BRANCHES, N_JOINTS)

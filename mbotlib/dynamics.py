@@ -166,10 +166,10 @@ def rnea(q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, kin: MDHModel | None = Non
     end-effector wrenches are added by :func:`inverse_dynamics`.
     """
     kernel = _rnea_kernel(kin or mbot(), links or mbot_inertia(), gravity)
-    one = [one_joint_vector(x, name) for x, name in ((q, "q"), (qd, "qd"), (qdd, "qdd"))]
-    if None not in one:
-        return np.fromiter(kernel.scalar(*map(math.cos, one[0]), *map(math.sin, one[0]),
-                                         *one[1], *one[2]), float, 6)
+    q1, qd1, qdd1 = (one_joint_vector(x, name) for x, name in ((q, "q"), (qd, "qd"), (qdd, "qdd")))
+    if q1 is not None and qd1 is not None and qdd1 is not None:
+        return np.fromiter(kernel.scalar(*map(math.cos, q1), *map(math.sin, q1), *qd1, *qdd1),
+                           np.float64, 6)
     checked = [joint_vectors(x, name) for x, name in ((q, "q"), (qd, "qd"), (qdd, "qdd"))]
     shape = np.broadcast_shapes(*(leading for _, leading in checked))
     q, qd, qdd = (np.broadcast_to(batch.reshape(leading + (6,)), shape + (6,)).reshape(-1, 6)

@@ -197,9 +197,9 @@ def _run(kernel: _c.Kernel, q: ArrayLike, rows: int, cols: int, fill_row: bool) 
     if one is not None:
         values = kernel.scalar(*map(math.cos, one), *map(math.sin, one))
         if fill_row:
-            return np.fromiter(values + _HOMOGENEOUS_ROW, float, (rows + 1) * cols).reshape(
+            return np.fromiter(values + _HOMOGENEOUS_ROW, np.float64, (rows + 1) * cols).reshape(
                 rows + 1, cols)
-        return np.fromiter(values, float, rows * cols).reshape(rows, cols)
+        return np.fromiter(values, np.float64, rows * cols).reshape(rows, cols)
     batch, shape = joint_vectors(q)
     out = np.empty((batch.shape[0], rows + fill_row, cols))
     if fill_row:
