@@ -194,7 +194,7 @@ claims:
   quantity: 'max |theta4 from +-acos(c4) - theta4| over the test poses (thesis implies 0: ''Eq. (11)'')'
   unit: rad
   thesis: 0.0
-  ours: 1.13198339591e-12
+  ours: 1.91979765418e-12
   tolerance:
     abs: 1.0e-09
   regression:
@@ -209,7 +209,7 @@ claims:
     (12)'')'
   unit: rad
   thesis: 0.0
-  ours: 1.11644027356e-12
+  ours: 1.91668902971e-12
   tolerance:
     abs: 1.0e-09
   regression:
@@ -237,7 +237,7 @@ claims:
     (15)'')'
   unit: rad
   thesis: 0.0
-  ours: 1.06528119659e-11
+  ours: 2.42428299657e-11
   tolerance:
     abs: 1.0e-09
   regression:
@@ -292,7 +292,7 @@ claims:
     implies 0: ''Eq. (21)'')'
   unit: rad
   thesis: 0.0
-  ours: 1.7763568394e-15
+  ours: 8.881784197e-16
   tolerance:
     abs: 1.0e-09
   regression:
@@ -395,7 +395,7 @@ claims:
     = det(J11) det(J22)'')'
   unit: m^3
   thesis: 0.0
-  ours: 2.98155597434e-19
+  ours: 4.87890977618e-19
   tolerance:
     abs: 1.0e-15
   regression:
@@ -410,7 +410,7 @@ claims:
   quantity: 'max |det J| at q2 = pi/2, q3 = pi/2 (other joints random) (thesis implies 0: ''Eq. (31)'')'
   unit: m^3
   thesis: 0.0
-  ours: 0.0
+  ours: 3.32635168363e-20
   tolerance:
     abs: 1.0e-15
   regression:
@@ -425,7 +425,7 @@ claims:
   quantity: 'max |det J| at q4 = pi (other joints random) (thesis implies 0: ''Eq. (32)'')'
   unit: m^3
   thesis: 0.0
-  ours: 5.50250695195e-22
+  ours: 3.23519904322e-22
   tolerance:
     abs: 1.0e-15
   regression:
@@ -440,7 +440,7 @@ claims:
   quantity: 'max |det J| at q2 = pi/2, q6 = pi (other joints random) (thesis implies 0: ''Eq. (33)'')'
   unit: m^3
   thesis: 0.0
-  ours: 0.0
+  ours: 3.36521105156e-20
   tolerance:
     abs: 1.0e-15
   regression:
@@ -454,7 +454,7 @@ claims:
   quantity: 'max |det J| at q5 = pi/2, q6 = pi (other joints random) (thesis implies 0: ''Eq. (34)'')'
   unit: m^3
   thesis: 0.0
-  ours: 5.01045529723e-20
+  ours: 6.20964645769e-20
   tolerance:
     abs: 1.0e-15
   regression:

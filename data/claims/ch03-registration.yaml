@@ -38,7 +38,7 @@ claims:
     (scipy Kabsch), Fig. 6.2 points (thesis implies 0: ''optimal in terms of least square error'')'
   unit: deg
   thesis: 0.0
-  ours: 2.62861262147e-14
+  ours: 2.35725843247e-14
   tolerance:
     abs: 1.0e-06
   regression:
