@@ -31,21 +31,22 @@ STEP := @tools/step.sh
 TEST_START := $(shell date +%s)
 
 test:
-	$(STEP) 1/9 "Debian packages" "make debs" $(MAKE) --no-print-directory debs
-	$(STEP) 2/9 "virtual environment ($(VENV) from requirements.txt)" "make venv" \
+	$(STEP) 1/10 "Debian packages" "make debs" $(MAKE) --no-print-directory debs
+	$(STEP) 2/10 "virtual environment ($(VENV) from requirements.txt)" "make venv" \
 	    $(MAKE) --no-print-directory venv
-	$(STEP) 3/9 "lint: ruff and mypy" "make lint" $(MAKE) --no-print-directory lint
-	$(STEP) 4/9 "firmware: host tests, fuzzer, simulator harness" "make -C firmware test" \
+	$(STEP) 3/10 "lint: ruff and mypy" "make lint" $(MAKE) --no-print-directory lint
+	$(STEP) 4/10 "firmware: host tests, fuzzer, simulator harness" "make -C firmware test" \
 	    $(MAKE) -C firmware test
-	$(STEP) 5/9 "unit tests" "$(PY) -m pytest -n 2 tests" $(PY) -m pytest -n 2 tests
-	$(STEP) 6/9 "notebooks under nbval" "$(NBVAL) notebooks" $(NBVAL) notebooks
-	$(STEP) 7/9 "portability: notebooks again, SIMD dispatch off, generic OpenBLAS kernel" \
+	$(STEP) 5/10 "unit tests" "$(PY) -m pytest -n 2 tests" $(PY) -m pytest -n 2 tests
+	$(STEP) 6/10 "benchmarks, quick" "$(PY) benchmarks/run.py --quick" $(PY) benchmarks/run.py --quick
+	$(STEP) 7/10 "notebooks under nbval" "$(NBVAL) notebooks" $(NBVAL) notebooks
+	$(STEP) 8/10 "portability: notebooks again, SIMD dispatch off, generic OpenBLAS kernel" \
 	    "$(PY) tools/portability.py" $(PY) tools/portability.py
-	$(STEP) 8/9 "book: execute the notebooks, build the HTML" "make book" \
+	$(STEP) 9/10 "book: execute the notebooks, build the HTML" "make book" \
 	    $(MAKE) --no-print-directory book
-	$(STEP) 9/9 "browser: every page in headless Chromium" "$(PY) -m pytest tests/browser" \
+	$(STEP) 10/10 "browser: every page in headless Chromium" "$(PY) -m pytest tests/browser" \
 	    $(PY) -m pytest tests/browser
-	@echo "make test: all 9 steps passed in $$(( $$(date +%s) - $(TEST_START) )) s"
+	@echo "make test: all 10 steps passed in $$(( $$(date +%s) - $(TEST_START) )) s"
 
 # ruff on the code and the notebooks, mypy on the package, tools and tests (pyproject.toml).
 lint: venv
