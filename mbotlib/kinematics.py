@@ -171,8 +171,9 @@ def _fkine_kernel(model: MDHModel, tool: bool) -> _c.Kernel:
         position = origins[-1]
         if tool:
             position = _c.vadd(position, *(_c.scale(tt[j], columns[j]) for j in range(3)))
-            columns = tuple(_c.vadd(*(_c.scale(rt[j][k], columns[j]) for j in range(3)))
-                            for k in range(3))
+            c0, c1, c2 = (_c.vadd(*(_c.scale(rt[j][k], columns[j]) for j in range(3)))
+                          for k in range(3))
+            columns = (c0, c1, c2)
         return [(*columns, position)[j][i] for i in range(3) for j in range(4)]
 
     return _c.trace(components, 2 * N_JOINTS)
