@@ -29,14 +29,31 @@ pdf: venv
 	MPLBACKEND=module://matplotlib_inline.backend_inline $(VENV)/bin/jupyter-book build . --builder singlehtml -W --keep-going
 	$(PY) tools/print_pdf.py _build/singlehtml _build/pdf/mbot-book.pdf
 
-# Lint, unit tests, every notebook under nbval, then the built book in headless Chromium.
-test: venv
-	$(MAKE) --no-print-directory lint
-	$(MAKE) -C firmware test
-	$(PY) -m pytest -n 2 tests
-	$(PY) -m pytest -n 2 --dist loadfile --nbval-lax --nbval-current-env -p no:randomly notebooks
-	$(MAKE) --no-print-directory book
-	$(PY) -m pytest tests/browser
+# Every step of the CI, in order; each prints its name and time, and a failure names the step
+# and the command that reruns it (tools/step.sh).  The notebooks run under nbval twice: as
+# they are, then on numpy's baseline kernels and OpenBLAS's generic one (tools/portability.py):
+# the checked outputs must be the same on any x86-64 machine.
+NBVAL := $(PY) -m pytest -n 2 --dist loadfile --nbval-lax --nbval-current-env -p no:randomly
+STEP := @tools/step.sh
+TEST_START := $(shell date +%s)
+
+test:
+	$(STEP) 1/10 "Debian packages" "make debs" $(MAKE) --no-print-directory debs
+	$(STEP) 2/10 "virtual environment ($(VENV) from requirements.txt)" "make venv" \
+	    $(MAKE) --no-print-directory venv
+	$(STEP) 3/10 "lint: ruff and mypy" "make lint" $(MAKE) --no-print-directory lint
+	$(STEP) 4/10 "firmware: host tests, fuzzer, simulator harness" "make -C firmware test" \
+	    $(MAKE) -C firmware test
+	$(STEP) 5/10 "unit tests" "$(PY) -m pytest -n 2 tests" $(PY) -m pytest -n 2 tests
+	$(STEP) 6/10 "benchmarks, quick" "$(PY) benchmarks/run.py --quick" $(PY) benchmarks/run.py --quick
+	$(STEP) 7/10 "notebooks under nbval" "$(NBVAL) notebooks" $(NBVAL) notebooks
+	$(STEP) 8/10 "portability: notebooks again, SIMD dispatch off, generic OpenBLAS kernel" \
+	    "$(PY) tools/portability.py" $(PY) tools/portability.py
+	$(STEP) 9/10 "book: execute the notebooks, build the HTML" "make book" \
+	    $(MAKE) --no-print-directory book
+	$(STEP) 10/10 "browser: every page in headless Chromium" "$(PY) -m pytest tests/browser" \
+	    $(PY) -m pytest tests/browser
+	@echo "make test: all 10 steps passed in $$(( $$(date +%s) - $(TEST_START) )) s"
 
 # ruff on the code and the notebooks, mypy on the package, tools and tests (pyproject.toml).
 lint: venv
@@ -59,7 +76,7 @@ debs:
 $(STAMP): requirements.txt pyproject.toml
 	python3 -m venv $(VENV)
 	$(VENV)/bin/pip install -q --upgrade pip
-	$(VENV)/bin/pip install -q -r requirements.txt
+	$(VENV)/bin/pip install --progress-bar off -r requirements.txt
 	$(VENV)/bin/pip install -q --no-deps --no-build-isolation -e .
 	touch $@
 

@@ -19,16 +19,15 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cache
-from itertools import chain
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _components as _c
+from . import _ikine
 from ._components import Component, Vec
 from .data import load_table, scalar
-from .transforms import rot_x, rp_to_trans, trans_inv, wrap_angle
+from .transforms import is_rigid_transform, rot_x, rp_to_trans, trans_inv, wrap_angle
 
 Array = NDArray[np.float64]
 N_JOINTS = 6
@@ -104,22 +103,45 @@ def link_transform(alpha: float, a: float, d: float, theta: ArrayLike) -> Array:
     return out
 
 
-def _as_batch(q: ArrayLike) -> tuple[Array, tuple[int, ...]]:
-    q = np.asarray(q, dtype=float)
+def joint_vectors(q: ArrayLike, name: str = "q") -> tuple[Array, tuple[int, ...]]:
+    """``q`` ``(..., 6)`` as an ``(N, 6)`` float batch and its leading shape.
+
+    Raises ``TypeError`` for values that are not numbers (numeric strings included) and
+    ``ValueError`` for another shape, NaN or inf.
+    """
+    q = np.asarray(q)
+    if q.dtype.kind not in "iuf":
+        raise TypeError(f"{name} must hold numbers, got {q.dtype} values")
     if q.shape[-1:] != (N_JOINTS,):
-        raise ValueError(f"q must have shape (6,) or (N, 6), got {q.shape}")
-    return q.reshape(-1, N_JOINTS), q.shape[:-1]
+        raise ValueError(f"{name} must have shape (6,) or (N, 6), got {q.shape}")
+    batch = q.reshape(-1, N_JOINTS).astype(float, copy=False)
+    if not np.isfinite(batch).all():
+        raise ValueError(f"{name} contains NaN or inf")
+    return batch, q.shape[:-1]
+
+
+def one_joint_vector(q: ArrayLike, name: str = "q") -> list[float] | None:
+    """A single joint vector ``(6,)`` as a list of floats (for the scalar kernels), or None
+    for a batch; checked as :func:`joint_vectors` does, with a fast path for float arrays."""
+    if type(q) is np.ndarray and q.shape == (N_JOINTS,) and q.dtype == np.float64:
+        values = q.tolist()
+        if all(map(math.isfinite, values)):
+            return values
+    batch, shape = joint_vectors(q, name)
+    return batch[0].tolist() if shape == () else None
 
 
 def _frames(ct: Sequence[Component], st: Sequence[Component], model: MDHModel
             ) -> tuple[list[Vec], list[Vec], tuple[Vec, Vec, Vec]]:
-    """Frames {1}..{6} along the chain of Eq. (3), as components (arrays, floats or traced).
+    """Frames {1}..{6} along the chain of Eq. (3), as components (floats or traced), from
+    the ``cos`` and ``sin`` of ``q``.
 
     Returns the z axis and origin of every frame and the three columns of ``{}^0R_6``.  The
     columns are updated in place of a 4×4 product: with ``u = cα r1 + sα r2``,
     ``r0' = cθ r0 + sθ u``, ``r1' = cθ u − sθ r0``, ``r2' = cα r2 − sα r1``, and
     ``p' = p + a r0 + d r2'`` (Eq. (2)).
     """
+    ct, st = _c.shifted_cos_sin(ct, st, model.offset)
     r0: Vec = (1.0, 0.0, 0.0)
     r1: Vec = (0.0, 1.0, 0.0)
     r2: Vec = (0.0, 0.0, 1.0)
@@ -139,64 +161,69 @@ def _frames(ct: Sequence[Component], st: Sequence[Component], model: MDHModel
 
 
 @cache
-def _fkine_kernel(model: MDHModel, tool: bool):  # noqa: ANN202
-    """Traced kernel ``(c_1..c_6, s_1..s_6) -> 12 components`` (R columns, then p) of Eq. (3)."""
+def _fkine_kernel(model: MDHModel, tool: bool) -> _c.Kernel:
+    """Traced kernel ``(cos q_1..6, sin q_1..6) -> {}^0T_6`` rows 0-2 of Eq. (3), row-major."""
     rt = [[_c.exact(v) for v in row] for row in model.tool[:3, :3]]
     tt = [_c.exact(v) for v in model.tool[:3, 3]]
 
     def components(*cs: Component) -> list[Component]:
         _, origins, columns = _frames(cs[:N_JOINTS], cs[N_JOINTS:], model)
         position = origins[-1]
-        axes: tuple[Vec, ...] = columns
         if tool:
             position = _c.vadd(position, *(_c.scale(tt[j], columns[j]) for j in range(3)))
-            axes = tuple(_c.vadd(*(_c.scale(rt[j][k], columns[j]) for j in range(3)))
-                         for k in range(3))
-        return [value for vec in (*axes, position) for value in vec]
+            c0, c1, c2 = (_c.vadd(*(_c.scale(rt[j][k], columns[j]) for j in range(3)))
+                          for k in range(3))
+            columns = (c0, c1, c2)
+        return [(*columns, position)[j][i] for i in range(3) for j in range(4)]
 
     return _c.trace(components, 2 * N_JOINTS)
 
 
 @cache
-def _jacobian_kernel(model: MDHModel):  # noqa: ANN202
-    """Traced kernel ``(c_1..c_6, s_1..s_6) -> 36 components``, column by column."""
+def _jacobian_kernel(model: MDHModel) -> _c.Kernel:
+    """Traced kernel ``(cos q_1..6, sin q_1..6) -> 36 entries`` of the Jacobian, row-major."""
     def components(*cs: Component) -> list[Component]:
         z_axes, origins, _ = _frames(cs[:N_JOINTS], cs[N_JOINTS:], model)
-        return [value for z, p in zip(z_axes, origins, strict=True)
-                for value in (*_c.cross(z, _c.vsub(origins[-1], p)), *z)]
+        columns = [(*_c.cross(z, _c.vsub(origins[-1], p)), *z)
+                   for z, p in zip(z_axes, origins, strict=True)]
+        return [columns[j][i] for i in range(6) for j in range(N_JOINTS)]
 
     return _c.trace(components, 2 * N_JOINTS)
 
 
-def _joint_trig(q: Array, shape: tuple[int, ...], model: MDHModel) -> list[Component]:
-    """``cos`` then ``sin`` of ``q + offset``: floats for one pose, ``(N,)`` rows for a batch."""
-    if shape == ():
-        theta = (q[0] + model.offset).tolist()
-        return [*(math.cos(t) for t in theta), *(math.sin(t) for t in theta)]
-    ct, st = _c.cos_sin(np.ascontiguousarray((q + model.offset).T))
-    return [*ct, *st]
+def _run(kernel: _c.Kernel, q: ArrayLike, rows: int, cols: int, fill_row: bool) -> Array:
+    """``kernel`` on one joint vector (plain Python) or a batch (in chunks), its outputs
+    arranged as ``(..., rows, cols)``; ``fill_row`` appends the homogeneous row ``[0 0 0 1]``."""
+    one = one_joint_vector(q)
+    if one is not None:
+        values = kernel.scalar(*map(math.cos, one), *map(math.sin, one))
+        if fill_row:
+            return np.fromiter(values + _HOMOGENEOUS_ROW, np.float64, (rows + 1) * cols).reshape(
+                rows + 1, cols)
+        return np.fromiter(values, np.float64, rows * cols).reshape(rows, cols)
+    batch, shape = joint_vectors(q)
+    out = np.empty((batch.shape[0], rows + fill_row, cols))
+    if fill_row:
+        out[:, rows] = _HOMOGENEOUS_ROW
+
+    def prepare(start: int, stop: int, work: Array) -> Array:
+        _c.cos_sin_rows(batch[start:stop].T, work)
+        return work
+
+    kernel.batch(batch.shape[0], prepare, [out[:, i, j] for i in range(rows) for j in range(cols)])
+    return out.reshape(shape + out.shape[1:])
 
 
-def _assemble(values: Sequence[Component], n: int, rows: int, cols: int) -> Array:
-    """Column-major components (``cols`` columns of ``rows``) into ``(n, rows, cols)``."""
-    out = np.empty((n, rows, cols))
-    for index, value in enumerate(values):
-        out[:, index % rows, index // rows] = value
-    return out
+_HOMOGENEOUS_ROW = (0.0, 0.0, 0.0, 1.0)
 
 
 def fkine(q: ArrayLike, model: MDHModel | None = None, *, tool: bool = False) -> Array:
     """Forward kinematics ``{}^0T_6`` of Eq. (3)–(4) (or ``{}^0T_T`` with ``tool=True``).
 
     ``q`` ``(6,)`` or ``(N, 6)`` in rad; returns ``(4, 4)`` or ``(N, 4, 4)`` in metres.
+    Non-numeric ``q`` raises ``TypeError``; NaN or inf raises ``ValueError``.
     """
-    model = model or mbot()
-    batch, shape = _as_batch(q)
-    values = _fkine_kernel(model, tool)(*_joint_trig(batch, shape, model))
-    out = np.zeros((batch.shape[0], 4, 4))
-    out[:, :3, :] = _assemble(values, batch.shape[0], 3, 4)
-    out[:, 3, 3] = 1.0
-    return out.reshape(shape + (4, 4))
+    return _run(_fkine_kernel(model or mbot(), tool), q, 3, 4, True)
 
 
 def link_frames(q: ArrayLike, model: MDHModel | None = None) -> Array:
@@ -207,7 +234,7 @@ def link_frames(q: ArrayLike, model: MDHModel | None = None) -> Array:
     metres, frame 0 the identity and frame 6 equal to :func:`fkine`.
     """
     model = model or mbot()
-    batch, shape = _as_batch(q)
+    batch, shape = joint_vectors(q)
     theta = batch + model.offset
     out = np.empty((batch.shape[0], N_JOINTS + 1, 4, 4))
     out[:, 0] = np.eye(4)
@@ -230,10 +257,7 @@ def jacobian(q: ArrayLike, model: MDHModel | None = None) -> Array:
     Column ``i`` is ``[z_i × (p_6 − p_i); z_i]`` (§2.7).  The tool of §2.2 is a pure
     rotation, so the wrist and tool points coincide.  Returns ``(6, 6)`` or ``(N, 6, 6)``.
     """
-    model = model or mbot()
-    batch, shape = _as_batch(q)
-    values = _jacobian_kernel(model)(*_joint_trig(batch, shape, model))
-    return _assemble(values, batch.shape[0], 6, N_JOINTS).reshape(shape + (6, N_JOINTS))
+    return _run(_jacobian_kernel(model or mbot()), q, 6, N_JOINTS, False)
 
 
 def manipulability(q: ArrayLike, model: MDHModel | None = None) -> Array | float:
@@ -247,7 +271,8 @@ def manipulability(q: ArrayLike, model: MDHModel | None = None) -> Array | float
 # --------------------------------------------------------------------------- inverse kinematics
 
 @cache
-def _check_ik_structure(model: MDHModel) -> None:
+def check_ik_structure(model: MDHModel) -> None:
+    """Raise ``ValueError`` unless ``model`` has the structure the closed-form IK needs."""
     expected_alpha = np.array([0, -1, 1, -1, 1, -1]) * math.pi / 2
     expected_offset = np.array([0, -1, 0, 1, 0, 0]) * math.pi / 2
     a_pattern = np.delete(model.a, 3)
@@ -262,30 +287,19 @@ def _check_ik_structure(model: MDHModel) -> None:
 _RIGID_ATOL = 1e-6
 
 
-def _rigid_error(rotation: Array) -> Array:
-    """Largest deviation from orthonormality per rotation ``(n, 3, 3)`` (inf if det < 0)."""
-    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = np.ascontiguousarray(
-        rotation.transpose(1, 2, 0))
-    gram = ((r00 * r00 + r10 * r10 + r20 * r20 - 1.0), (r01 * r01 + r11 * r11 + r21 * r21 - 1.0),
-            (r02 * r02 + r12 * r12 + r22 * r22 - 1.0), (r00 * r01 + r10 * r11 + r20 * r21),
-            (r00 * r02 + r10 * r12 + r20 * r22), (r01 * r02 + r11 * r12 + r21 * r22))
-    error = np.maximum.reduce([np.abs(g) for g in gram])
-    det = (r00 * (r11 * r22 - r12 * r21) - r01 * (r10 * r22 - r12 * r20)
-           + r02 * (r10 * r21 - r11 * r20))
-    return np.where(det > 0, error, np.inf)
-
-
 def _as_transforms(pose: ArrayLike, tool: bool, model: MDHModel) -> tuple[Array, tuple[int, ...]]:
-    pose = np.asarray(pose, dtype=float)
+    pose = np.asarray(pose)
+    if pose.dtype.kind not in "iuf":
+        raise TypeError(f"pose must hold numbers, got {pose.dtype} values")
     if pose.shape[-2:] != (4, 4):
         raise ValueError(f"pose must have shape (4, 4) or (N, 4, 4), got {pose.shape}")
-    batch = pose.reshape(-1, 4, 4)
+    batch = pose.reshape(-1, 4, 4).astype(float, copy=False)
     if not np.isfinite(batch).all():
         raise ValueError("pose contains NaN or inf")
-    bad = np.flatnonzero(_rigid_error(batch[:, :3, :3]) > _RIGID_ATOL)
+    bad = np.flatnonzero(~is_rigid_transform(batch, _RIGID_ATOL))
     if bad.size:
         raise ValueError(f"pose(s) {bad[:10].tolist()} are not rigid transforms "
-                         "(rotation part not orthonormal with det +1)")
+                         "(rotation part not orthonormal with det +1, or bottom row not 0 0 0 1)")
     if tool:
         batch = batch @ trans_inv(model.tool)
     return batch, pose.shape[:-2]
@@ -301,197 +315,20 @@ def ikine(pose: ArrayLike, model: MDHModel | None = None, *, tool: bool = False)
     Eq. (24).  A branch that does not exist is NaN; so is a branch at a singularity
     (``sin theta_4 = 0`` or ``cos theta_2 = 0``), where the solutions are not isolated.
     An unreachable pose (``|c_4| > 1`` in Eq. (10)) is all-NaN.  Malformed poses (wrong
-    shape, NaN, a rotation part that is not a rotation) raise ``ValueError``.
+    shape, NaN, a matrix that is not a rigid transform) raise ``ValueError``, non-numeric
+    ones ``TypeError``.
     """
     model = model or mbot()
-    _check_ik_structure(model)
-    if np.shape(pose) == (4, 4) and not tool:
-        return _ikine_one(_one_transform(pose), model.a3, model.d5)
+    check_ik_structure(model)
+    if type(pose) is np.ndarray and pose.shape == (4, 4) and pose.dtype == np.float64 \
+            and not tool:
+        rows = pose.tolist()
+        if is_rigid_transform(rows, _RIGID_ATOL):    # else the checks below say what is wrong
+            return _ikine.solve_one(rows, model.a3, model.d5)
     batch, shape = _as_transforms(pose, tool, model)
     if shape == ():
-        return _ikine_one(batch[0].tolist(), model.a3, model.d5)
-    return _ikine_batch(batch, model.a3, model.d5).reshape(shape + (N_BRANCHES, N_JOINTS))
-
-
-_SINGULAR = 1e-10
-_NAN_ROW = (math.nan,) * N_JOINTS
-_SIGNS = np.array([1.0, -1.0])
-
-
-def _ikine_batch(t06: Array, a3: float, d5: float) -> Array:
-    n = t06.shape[0]
-    # Components as contiguous (n,) vectors: m[i][j] is element (i, j) of every pose.
-    m = np.ascontiguousarray(t06[:, :3, :].transpose(1, 2, 0))
-    (r00, r01, r02, x), (r10, r11, r12, y), (r20, r21, r22, z) = m
-    # Eq. (5)-(7): the base origin seen from frame 6, {}^6P = -R^T p.
-    px = -(r00 * x + r10 * y + r20 * z)
-    py = -(r01 * x + r11 * y + r21 * z)
-    pz = -(r02 * x + r12 * y + r22 * z)
-    # Eq. (9)-(12): theta_4 from the shoulder-wrist distance; axis 1 is the sign of s4.
-    c4 = (px * px + py * py + pz * pz - d5 * d5 - a3 * a3) / (2.0 * d5 * a3)
-    reach = np.abs(c4) <= 1.0 + 1e-12
-    c4 = np.clip(c4, -1.0, 1.0)[:, None, None]
-    s4 = np.sqrt(1.0 - c4 * c4) * _SIGNS[None, :, None]                    # (n, 2, 1)
-    # Eq. (13)-(15): theta_5, two roots (axis 2: asin, pi - asin).
-    with np.errstate(divide="ignore", invalid="ignore"):
-        s5 = pz[:, None, None] / (-a3 * s4)
-    valid = reach[:, None, None] & (np.abs(s4) > _SINGULAR) & (np.abs(s5) <= 1.0 + 1e-12)
-    s5 = np.clip(np.nan_to_num(s5), -1.0, 1.0)
-    c5 = np.sqrt(1.0 - s5 * s5) * _SIGNS[None, None, :]                     # (n, 2, 2)
-    # Eq. (16)-(21): theta_6 = atan2(Px, Py) - atan2(k2, k1).
-    theta6 = np.arctan2(px, py)[:, None, None] - np.arctan2(a3 * s4 * c5, d5 + a3 * c4)
-    theta6 = np.where(theta6 > np.pi, theta6 - 2 * np.pi,
-                      np.where(theta6 <= -np.pi, theta6 + 2 * np.pi, theta6))
-    c6, s6 = np.cos(theta6), np.sin(theta6)
-    # {}^0R_3 = {}^0R_6 ({}^3R_6)^T; only its third column and third row are needed, from
-    # the rows m0, m1, m2 of {}^3R_6 (functions of theta_4..6).
-    m20, m21, m22 = s4 * s6 - c4 * c5 * c6, s4 * c6 + s6 * c4 * c5, s5 * c4
-    col0 = r00[:, None, None] * m20 + r01[:, None, None] * m21 + r02[:, None, None] * m22
-    col1 = r10[:, None, None] * m20 + r11[:, None, None] * m21 + r12[:, None, None] * m22
-    r2 = r20[:, None, None], r21[:, None, None], r22[:, None, None]
-    s2 = r2[0] * m20 + r2[1] * m21 + r2[2] * m22
-    row0 = r2[0] * (-s4 * c5 * c6 - s6 * c4) + r2[1] * (s4 * s6 * c5 - c4 * c6) + r2[2] * (s4 * s5)
-    row1 = r2[0] * (s5 * c6) - r2[1] * (s5 * s6) + r2[2] * c5
-    # Eq. (22)-(26): theta_2 (two roots), then theta_1 and theta_3.
-    root = np.sqrt(col0 * col0 + col1 * col1)
-    valid = valid & (root > _SINGULAR)
-    # Negating both atan2 arguments adds pi; negating the second reflects about pi/2.
-    out = np.empty((N_JOINTS, n, 2, 2, 2))
-    theta1 = np.arctan2(-col1, -col0)
-    theta2 = np.arctan2(s2, root)
-    theta3 = np.arctan2(-row1, row0)
-    out[0, ..., 0], out[0, ..., 1] = theta1, _plus_pi(theta1)
-    out[1, ..., 0], out[1, ..., 1] = theta2, np.where(theta2 > 0, np.pi - theta2, -np.pi - theta2)
-    out[2, ..., 0], out[2, ..., 1] = theta3, _plus_pi(theta3)
-    theta5 = np.arctan2(s5[:, :, :1], c5[:, :, :1])
-    out[3] = np.arctan2(s4, c4)[..., None]
-    out[4, :, :, :1] = theta5[..., None]
-    out[4, :, :, 1:] = np.where(theta5 > 0, np.pi - theta5, -np.pi - theta5)[..., None]
-    out[5] = theta6[..., None]
-    out[:, ~valid] = np.nan
-    return np.moveaxis(out, 0, -1).reshape(n, N_BRANCHES, N_JOINTS)
-
-
-def _plus_pi(angle: Array) -> Array:
-    """``wrap(angle + pi)`` for angles in ``(-pi, pi]``."""
-    return np.where(angle > 0, angle - np.pi, angle + np.pi)
-
-
-def _one_transform(pose: ArrayLike) -> list[list[float]]:
-    """Validate one ``(4, 4)`` pose in plain Python (the scalar path's guard)."""
-    rows = np.asarray(pose, dtype=float).tolist()
-    if not all(map(math.isfinite, chain.from_iterable(rows))):
-        raise ValueError("pose contains NaN or inf")
-    (r00, r01, r02, _), (r10, r11, r12, _), (r20, r21, r22, _), _ = rows
-    error = max(abs(r00 * r00 + r10 * r10 + r20 * r20 - 1.0),
-                abs(r01 * r01 + r11 * r11 + r21 * r21 - 1.0),
-                abs(r02 * r02 + r12 * r12 + r22 * r22 - 1.0),
-                abs(r00 * r01 + r10 * r11 + r20 * r21),
-                abs(r00 * r02 + r10 * r12 + r20 * r22), abs(r01 * r02 + r11 * r12 + r21 * r22))
-    det = (r00 * (r11 * r22 - r12 * r21) - r01 * (r10 * r22 - r12 * r20)
-           + r02 * (r10 * r21 - r11 * r20))
-    if error > _RIGID_ATOL or det <= 0:
-        raise ValueError("pose is not a rigid transform "
-                         "(rotation part not orthonormal with det +1)")
-    return rows
-
-
-def _ikine_one(t06: list[list[float]], a3: float, d5: float) -> Array:
-    """Scalar path of :func:`_ikine_batch` for one pose (the same equations, in ``math``)."""
-    (r00, r01, r02, x), (r10, r11, r12, y), (r20, r21, r22, z) = t06[:3]
-    px = -(r00 * x + r10 * y + r20 * z)
-    py = -(r01 * x + r11 * y + r21 * z)
-    pz = -(r02 * x + r12 * y + r22 * z)
-    out: list[Any] = [_NAN_ROW] * N_BRANCHES
-    c4 = (px * px + py * py + pz * pz - d5 * d5 - a3 * a3) / (2.0 * d5 * a3)
-    if abs(c4) > 1.0 + 1e-12:
-        return np.array(out)
-    c4 = min(1.0, max(-1.0, c4))
-    atan2, sqrt = math.atan2, math.sqrt
-    base6 = atan2(px, py)
-    k1 = d5 + a3 * c4
-    for i4, s4 in enumerate((sqrt(1.0 - c4 * c4), -sqrt(1.0 - c4 * c4))):
-        if abs(s4) <= _SINGULAR:
-            continue
-        s5 = pz / (-a3 * s4)
-        if abs(s5) > 1.0 + 1e-12:
-            continue
-        s5 = min(1.0, max(-1.0, s5))
-        theta4 = atan2(s4, c4)
-        for i5, c5 in enumerate((sqrt(1.0 - s5 * s5), -sqrt(1.0 - s5 * s5))):
-            theta5 = atan2(s5, c5)
-            theta6 = _wrap(base6 - atan2(a3 * s4 * c5, k1))
-            c6, s6 = math.cos(theta6), math.sin(theta6)
-            m0 = (-s4 * c5 * c6 - s6 * c4, s4 * s6 * c5 - c4 * c6, s4 * s5)
-            m1 = (s5 * c6, -s5 * s6, c5)
-            m2 = (s4 * s6 - c4 * c5 * c6, s4 * c6 + s6 * c4 * c5, s5 * c4)
-            col0 = r00 * m2[0] + r01 * m2[1] + r02 * m2[2]
-            col1 = r10 * m2[0] + r11 * m2[1] + r12 * m2[2]
-            s2 = r20 * m2[0] + r21 * m2[1] + r22 * m2[2]
-            row0 = r20 * m0[0] + r21 * m0[1] + r22 * m0[2]
-            row1 = r20 * m1[0] + r21 * m1[1] + r22 * m1[2]
-            root = sqrt(col0 * col0 + col1 * col1)
-            if root <= _SINGULAR:
-                continue
-            for i2, c2 in enumerate((root, -root)):
-                sign = 1.0 if c2 > 0 else -1.0
-                branch = (atan2(-sign * col1, -sign * col0), atan2(s2, c2),
-                          atan2(-sign * row1, sign * row0), theta4, theta5, theta6)
-                out[4 * i4 + 2 * i5 + i2] = branch
-    return np.array(out)
-
-
-def _wrap(angle: float) -> float:
-    wrapped = math.remainder(angle, 2.0 * math.pi)
-    return math.pi if wrapped == -math.pi else wrapped
-
-
-def wrist_position_reachable(points: ArrayLike, model: MDHModel | None = None, *,
-                             samples: int = 361) -> NDArray[np.bool_]:
-    """Whether each wrist position ``(..., 3)`` [m] is reachable within the joint limits.
-
-    The wrist position depends on ``q1..q4`` only.  ``|p|`` fixes ``q4`` (Eq. (10)); the
-    shoulder is a ZYZ chain, ``{}^0R_3 = R_z(q1) R_y(q2 - pi/2) R_z(q3)`` for the Table 2.1
-    structure, so for each of ``samples`` values of ``q3`` in its limits the direction of
-    ``p`` gives ``q1`` (two roots) and ``q2`` in closed form; a point counts as reachable when
-    any such solution lies within the limits.  ``q5`` and ``q6`` are free.
-    """
-    model = model or mbot()
-    _check_ik_structure(model)
-    points = np.asarray(points, dtype=float)
-    flat = points.reshape(-1, 3)
-    a3, d5 = model.a3, model.d5
-    distance = np.linalg.norm(flat, axis=1)
-    c4 = (distance**2 - a3**2 - d5**2) / (2 * a3 * d5)
-    q4 = np.arccos(np.clip(c4, -1.0, 1.0))
-    q4 = np.where(q4 >= model.lower[3] - 1e-12, q4, -q4)
-    ok = (np.abs(c4) <= 1.0) & (q4 >= model.lower[3] - 1e-9) & (q4 <= model.upper[3] + 1e-9)
-    candidates = np.flatnonzero(ok)
-    flat, distance, q4 = flat[candidates], distance[candidates], q4[candidates]
-    # The wrist in frame 3 is (a3 + d5 c4, 0, -d5 s4).
-    u = np.stack([a3 + d5 * np.cos(q4), np.zeros_like(q4), -d5 * np.sin(q4)], axis=1)
-    u /= np.linalg.norm(u, axis=1, keepdims=True)
-    d = flat / np.where(distance > 0, distance, 1.0)[:, None]
-    q3 = np.linspace(model.lower[2], model.upper[2], samples)[None, :]
-    ux, uz = u[:, :1], u[:, 2:]
-    dx, dy, dz = d[:, :1], d[:, 1:2], d[:, 2:]
-    # y-row: ux sin(q3) = -sin(q1) dx + cos(q1) dy  =>  q1 = atan2(dy, dx) - asin(...) roots.
-    rho = np.hypot(dx, dy)
-    ratio = np.where(rho > 0, ux * np.sin(q3) / np.where(rho > 0, rho, 1.0), 2.0)
-    feasible = np.abs(ratio) <= 1.0
-    base = np.arctan2(dy, dx)
-    a = ux * np.cos(q3)
-    found = np.zeros(candidates.size, dtype=bool)
-    for root in (np.arcsin(np.clip(ratio, -1, 1)), np.pi - np.arcsin(np.clip(ratio, -1, 1))):
-        q1 = wrap_angle(base - root)
-        x = np.cos(q1) * dx + np.sin(q1) * dy
-        q2 = wrap_angle(np.arctan2(uz * x - a * dz, a * x + uz * dz) + np.pi / 2)
-        inside = (feasible & (q1 >= model.lower[0] - 1e-9) & (q1 <= model.upper[0] + 1e-9)
-                  & (q2 >= model.lower[1] - 1e-9) & (q2 <= model.upper[1] + 1e-9))
-        found |= inside.any(axis=1)
-    reachable = np.zeros(ok.shape, dtype=bool)
-    reachable[candidates] = found
-    return reachable.reshape(points.shape[:-1])
+        return _ikine.solve_one(batch[0].tolist(), model.a3, model.d5)
+    return _ikine.solve_batch(batch, model.a3, model.d5).reshape(shape + (N_BRANCHES, N_JOINTS))
 
 
 def within_limits(q: ArrayLike, model: MDHModel | None = None,

@@ -24,8 +24,8 @@ def _notebook():
     cells = [nbformat.v4.new_markdown_cell("# Title\n\nText with `code`.\n\n$$x^2$$"),
              nbformat.v4.new_code_cell("import numpy as np\n\n\nprint(np.pi)",
                                        metadata={"mystnb": caption}),
-             nbformat.v4.new_code_cell("# NBVAL_CHECK_OUTPUT\nprint(1)",
-                                       metadata={"tags": ["hide-input"],
+             nbformat.v4.new_code_cell("print(1)",
+                                       metadata={"tags": ["hide-input", "nbval-check-output"],
                                                  "execution": {"iopub": "x"}})]
     notebook = nbformat.v4.new_notebook(cells=cells)
     notebook.cells[2].outputs = [nbformat.v4.new_output("stream", text="1\n")]

@@ -36,7 +36,8 @@ def _value(claim: Claim, value: Any) -> str:
         return "—"
     if claim.kind == "expression":
         return "`" + str(value).replace("`", "'") + "`"
-    return brief(value) + ("" if claim.unit in ("-", "") else f" {claim.unit}")
+    shown = brief(value) if value is claim.thesis else claim.shown(value)
+    return shown + ("" if claim.unit in ("-", "") else f" {claim.unit}")
 
 
 def _folded(note: str) -> str:
