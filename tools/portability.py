@@ -5,9 +5,9 @@
 
 The checked outputs (cells tagged ``nbval-check-output``) must print the same on every x86-64
 machine. This runs them once more with numpy's SIMD dispatch off (``NPY_DISABLE_CPU_FEATURES``
-set to every dispatchable feature numpy finds on this machine, so every ufunc runs its baseline kernel),
-OpenBLAS on its generic kernel (``OPENBLAS_CORETYPE=Prescott``) and another number of BLAS
-threads than the first pass (``OPENBLAS_NUM_THREADS``); nbval then compares against the same
+set to every dispatchable feature numpy finds on this machine, so every ufunc runs its baseline
+kernel), OpenBLAS on its generic kernel (``OPENBLAS_CORETYPE=Prescott``) and another number of
+BLAS threads than the first pass (``OPENBLAS_NUM_THREADS``); nbval then compares against the same
 committed outputs.  Before the run, a child process under that environment confirms that numpy
 and OpenBLAS took it up.
 """

@@ -18,12 +18,13 @@ from __future__ import annotations
 
 import re
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import yaml
 from docutils import nodes
 from sphinx import addnodes
 from sphinx.application import Sphinx
+from sphinx.domains.std import StandardDomain
 from sphinx.environment import BuildEnvironment
 from sphinx.util.docutils import ReferenceRole
 
@@ -78,7 +79,7 @@ def collect(app: Sphinx, doctree: nodes.document) -> None:
             numbers["displaymath"][math["ids"][0]] = (match["number"],)
     env.thesis_numbers[env.docname] = numbers  # type: ignore[attr-defined]
 
-    std = env.get_domain("std")
+    std = cast(StandardDomain, env.get_domain("std"))
     for cell in doctree.findall(nodes.container):
         if "cell" not in cell.get("classes", []):
             continue

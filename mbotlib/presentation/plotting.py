@@ -77,10 +77,10 @@ def printed_equations(numbers: Iterable[int]) -> Markdown:
 
 def thesis_table(name: str, *, transpose: bool = False, continued: bool = False) -> Markdown:
     """A thesis table from ``data/`` as printed, numbered and captioned as in the thesis
-    ("Table A.1: Measurements for Armature Resistance ..."; label ``tab-a-1``), with its source.  ``transpose``
-    lays the rows out as columns, as the thesis prints Tables A.1 and A.2.  ``continued``: a
-    further part of a thesis table shown in parts (Table 6.1), which does not take its number
-    again."""
+    ("Table A.1: Measurements for Armature Resistance ..."; label ``tab-a-1``), with its
+    source.  ``transpose`` lays the rows out as columns, as the thesis prints Tables A.1 and
+    A.2.  ``continued``: a further part of a thesis table shown in parts (Table 6.1), which does
+    not take its number again."""
     table = load_table(name)
     number = table.source.split(",")[0]
     columns = table.columns

@@ -359,7 +359,8 @@ def test_report_opens_on_its_summary_and_filters_by_status(origin: str,
         page.goto(f"{origin}/book/reproduction_report.html", wait_until="load")
         bottom = page.evaluate("document.querySelector('table.mbot-summary')"
                                ".getBoundingClientRect().bottom")
-        assert bottom <= page.viewport_size["height"], f"summary ends at {bottom} px"
+        viewport = page.viewport_size
+        assert viewport is not None and bottom <= viewport["height"], f"summary ends at {bottom} px"
         page.click('div.mbot-filter button[data-status="deviates"]')
         shown = page.evaluate("""() => [...document.querySelectorAll('table.mbot-ledger tbody tr')]
             .filter(r => r.offsetParent !== null)
