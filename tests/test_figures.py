@@ -52,7 +52,7 @@ def test_every_thesis_figure_in_a_notebook_is_listed():
     listed = {(f.notebook, name) for f in figures.load_figures() for name in f.names}
     for notebook, names in _notebook_figures().items():
         for name, caption in names.items():
-            if caption.startswith("Figure"):
+            if caption.startswith("Figure") and "not a thesis figure" not in caption:
                 assert (notebook, name) in listed, (
                     f"{notebook}: {name} ({caption}) not in the table")
 

@@ -38,7 +38,8 @@ def test_round_trip_keeps_cells_metadata_and_ids(tool, tmp_path):
     tool.to_script(tmp_path / "a.ipynb", tmp_path / "a.py")
     script = (tmp_path / "a.py").read_text()
     assert script.startswith("# %% [markdown]\n# # Title")       # no notebook header
-    assert '# %% mystnb={"figure"' in script and 'tags=["hide-input"]' in script
+    assert '# %% mystnb={"figure"' in script
+    assert 'tags=["hide-input", "nbval-check-output"]' in script
     assert "execution" not in script
     tool.from_script(tmp_path / "a.py", tmp_path / "a.ipynb")
     back = nbformat.read(tmp_path / "a.ipynb", as_version=4)
@@ -46,7 +47,7 @@ def test_round_trip_keeps_cells_metadata_and_ids(tool, tmp_path):
     assert [(c.cell_type, c.source, c.id) for c in back.cells] == [
         (c.cell_type, c.source, c.id) for c in original.cells]
     assert back.cells[1].metadata == {"mystnb": original.cells[1].metadata["mystnb"]}
-    assert back.cells[2].metadata == {"tags": ["hide-input"]}
+    assert back.cells[2].metadata == {"tags": ["hide-input", "nbval-check-output"]}
     assert back.cells[2].outputs == []                              # `execute` fills them
     assert set(back.metadata) == {"kernelspec", "language_info"}
 

@@ -252,7 +252,7 @@ def test_fallback_figure_builds_headless():
     ax = viz.plot_arm(Q_MID, trajectory=q)
     assert ax.name == "3d" and ax.get_aspect() == "equal"
     assert all("[mm]" in label for label in (ax.get_xlabel(), ax.get_ylabel(), ax.get_zlabel()))
-    assert ax.get_title().startswith("Figure 5.2:")
+    assert ax.get_title() == ""            # the caption carries the figure's title
     assert len(ax.collections) == len(viz.arm_parts())
     buffer = io.BytesIO()
     ax.figure.savefig(buffer, format="png")
