@@ -410,7 +410,7 @@ claims:
   quantity: 'max |det J| at q2 = pi/2, q3 = pi/2 (other joints random) (thesis implies 0: ''Eq. (31)'')'
   unit: m^3
   thesis: 0.0
-  ours: 3.32635168363e-20
+  ours: 0.0
   tolerance:
     abs: 1.0e-15
   regression:
@@ -440,7 +440,7 @@ claims:
   quantity: 'max |det J| at q2 = pi/2, q6 = pi (other joints random) (thesis implies 0: ''Eq. (33)'')'
   unit: m^3
   thesis: 0.0
-  ours: 3.36521105156e-20
+  ours: 0.0
   tolerance:
     abs: 1.0e-15
   regression:
