@@ -17,6 +17,7 @@ import numpy as np
 import pytest
 import serial
 
+from mbotlib import redesign
 from mbotlib.controller import protocol, traffic
 from mbotlib.controller.sim import Simulator, run_script
 
@@ -116,11 +117,16 @@ def _random_motion(rng, steps):
     return script
 
 
+@pytest.mark.parametrize("drawn", [False, True], ids=["mean-drives", "drawn-drives"])
 @pytest.mark.parametrize("seed", range(4))
-def test_no_joint_leaves_its_limits(seed):
+def test_no_joint_leaves_its_limits(seed, drawn):
+    """Also on drives drawn as the redesign's robustness checks draw them (inertia over the
+    workspace, friction and k_m +-20 %): the redesign reaches targets at a limit as commanded,
+    without an inset, and must not carry a joint past it."""
     rng = np.random.default_rng(100 + seed)
     script = _random_motion(rng, 8)
-    run = run_script(script, quiet_ms=50, trace=True)
+    drives = [redesign.random_drive(j, rng, spread=0.2) for j in range(1, 7)] if drawn else None
+    run = run_script(script, quiet_ms=50, trace=True, drives=drives)
     replies = run.output.splitlines()
     commands = [line for line in script if line != WAIT]
     assert len(replies) == len(commands)

@@ -9,7 +9,9 @@
  *          time.  Replies appear on stdout; the run is a function of the input alone.  At the
  *          end of input it runs until quiet for --quiet-ms (or until --max-ms), then exits.
  *          A real-time byte followed by a newline ("!\n") is a chunk of its own, and so a
- *          pause of --quiet-ms.
+ *          pause of --quiet-ms.  With --resend-full a command answered error:16 (queue full)
+ *          is sent again at once, as MBot.segment does, so that a script can stream more
+ *          segments than the queue holds.
  *   pty:   prints "PTY <path>" on stdout once the device exists, then runs until SIGTERM,
  *          SIGINT, SIGHUP, or the end of its stdin (so that it never outlives the process that
  *          started it; --until-signal ignores stdin, for a harness started in the background).
@@ -88,6 +90,7 @@ typedef struct {
 	char line[256];          /* the current output line, to spot terminal replies */
 	size_t line_len;
 	int terminal_seen;
+	int queue_full_seen;     /* the terminal reply was error:16 (queue full) */
 	host_counts_t counts;
 } host_t;
 
@@ -102,8 +105,10 @@ static void on_uart_output(void *context, uint8_t byte)
 		h->line[h->line_len] = 0;
 		if (h->line_len && h->line[h->line_len - 1] == '\r')
 			h->line[--h->line_len] = 0;
-		if (strcmp(h->line, "ok") == 0 || strncmp(h->line, "error:", 6) == 0)
+		if (strcmp(h->line, "ok") == 0 || strncmp(h->line, "error:", 6) == 0) {
 			h->terminal_seen = 1;
+			h->queue_full_seen = strncmp(h->line, "error:16", 8) == 0;
+		}
 		h->line_len = 0;
 	} else if (h->line_len < sizeof h->line - 1) {
 		h->line[h->line_len++] = (char)byte;
@@ -196,15 +201,16 @@ static int read_command(FILE *in, uint8_t *buffer, size_t capacity, size_t *leng
 	return *length > 0;
 }
 
-static void run_stdio(avr_cycle_count_t quiet_cycles)
+static void run_stdio(avr_cycle_count_t quiet_cycles, int resend_full)
 {
 	static uint8_t command[4096];
 	size_t length;
-	int more = 1;
+	int more = 1, resend = 0;
 	sim.host.counts.poll_cycles = STDIO_POLL_CYCLES;
-	while (more) {
-		more = read_command(stdin, command, sizeof command, &length);
-		sim.host.terminal_seen = 0;  /* (at the end of input: run until quiet) */
+	while (more || resend) {
+		if (!resend)
+			more = read_command(stdin, command, sizeof command, &length);
+		sim.host.terminal_seen = sim.host.queue_full_seen = 0;  /* (at the end of input: run until quiet) */
 		size_t sent = uart_bridge_send(&sim.bridge, command, length);
 		for (;;) {  /* until a reply, or quiet after the input went out */
 			if (!run_cycles(STDIO_POLL_CYCLES))
@@ -220,6 +226,7 @@ static void run_stdio(avr_cycle_count_t quiet_cycles)
 			if (sim.avr->cycle - last >= quiet_cycles)
 				break;
 		}
+		resend = resend_full && sim.host.terminal_seen && sim.host.queue_full_seen;
 	}
 }
 
@@ -341,7 +348,7 @@ int main(int argc, char **argv)
 		close(slave);
 	} else {
 		sim.host.fd = stdout_fd;
-		run_stdio((avr_cycle_count_t)(options.quiet_ms * F_CPU / 1000.0));
+		run_stdio((avr_cycle_count_t)(options.quiet_ms * F_CPU / 1000.0), options.resend_full);
 	}
 	eeprom_file_save_if_changed(&sim.eeprom);
 	host_flush(&sim.host);

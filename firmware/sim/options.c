@@ -36,6 +36,8 @@ static const char usage[] =
 	"  --max-ms T            stop after T ms of simulated time\n"
 	"  --quiet-ms T          stdio mode: the quiet period that ends a reply [ms of simulated\n"
 	"                        time] (default 20)\n"
+	"  --resend-full         stdio mode: a command answered error:16 (queue full) is sent\n"
+	"                        again at once, as MBot.segment does (default: the next command)\n"
 	"  --help                this text\n";
 
 static void usage_error(const char *format, const char *text)
@@ -100,6 +102,7 @@ void options_parse(options_t *o, int argc, char **argv)
 		{"pose", required_argument, 0, 'q'},   {"sensor-offset", required_argument, 0, 'o'},
 		{"sensor-fault", required_argument, 0, 'f'}, {"report", required_argument, 0, 'R'},
 		{"max-ms", required_argument, 0, 'm'}, {"quiet-ms", required_argument, 0, 'Q'},
+		{"resend-full", no_argument, 0, 'F'},
 		{"plant-file", required_argument, 0, 'P'}, {"trace", required_argument, 0, 'T'},
 		{"help", no_argument, 0, 'h'},         {0, 0, 0, 0}};
 	memset(o, 0, sizeof *o);
@@ -110,6 +113,7 @@ void options_parse(options_t *o, int argc, char **argv)
 		switch (option) {
 		case 'p': o->use_pty = 1; break;
 		case 'u': o->until_signal = 1; break;
+		case 'F': o->resend_full = 1; break;
 		case 'e': o->eeprom_path = optarg; break;
 		case 's': o->speed = parse_number(optarg, "--speed", 0, 1); break;
 		case 'r': o->speed = 1.0; break;

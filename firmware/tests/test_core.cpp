@@ -684,8 +684,8 @@ TEST(a_profiled_move_never_passes_its_target_and_stays_inside_the_limits) {
   CHECK(status_of(bench).find("tgt:90.000,45.000,10.000,0.100,45.000,0.000|") != std::string::npos);
   const int32_t aimed[6] = {mdeg_to_sub_counts(90000) - kLimitInsetSub, mdeg_to_sub_counts(45000) - kLimitInsetSub,
                             mdeg_to_sub_counts(10000), mdeg_to_sub_counts(100), mdeg_to_sub_counts(45000), 0};
-  // (joints 1-2 run toward their upper limits: 0.3 deg inside; joint 4 moves away from its lower
-  // one, joint 6 stays where it is)
+  // (joints 1-2 run toward their upper limits: kLimitInsetSub inside, 0.3 deg on the thesis build;
+  // joint 4 moves away from its lower one, joint 6 stays where it is)
   int32_t previous[6] = {0, 0, 0, 0, 0, 0}, speed[6] = {0, 0, 0, 0, 0, 0};
   double top_speed = 0, top_accel = 0;
   for (int k = 0; k < 1000; ++k) {

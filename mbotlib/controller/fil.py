@@ -353,7 +353,8 @@ def fig_6_8_tracking(controller: str = "redesign", duration: float = 1.0, points
                      hold: float = 0.1, dwell: float = 0.5) -> Tracking:
     """§6.4's test (Fig. 6.8): joint 1 from 1° to 57° (``lspb_test_hw``) along an LSPB of
     ``duration`` streamed as ``points`` G7 segments after a ``hold``, then a ``dwell``; run in the
-    harness's deterministic mode (the Chapter 6 notebook streams the same knots through MBot)."""
+    harness's deterministic mode, which sends a segment again while the queue is full, as MBot
+    does (the Chapter 6 notebook streams the same knots through MBot on the pty)."""
     from ..data import scalar
     from ..trajectory import lspb
     from . import sim
@@ -371,7 +372,7 @@ def fig_6_8_tracking(controller: str = "redesign", duration: float = 1.0, points
         script.append(protocol.segment_command(q, t_knots[k] - t_knots[k - 1],
                                                more=k < len(t_knots) - 1) + "\n")
     run = sim.run_script(script, pose=[start_deg, 0, 0, 0, 0, 0], trace=True, quiet_ms=300.0,
-                         controller=controller)
+                         controller=controller, resend_full=True)
     assert run.trace is not None
     response = fil_response(run.trace, 1)
     reference = stream_reference(response.start_counts, knots_deg, t_knots)

@@ -378,13 +378,15 @@ def run_script(commands: Iterable[str], plant: str = "drive",
                eeprom: str | os.PathLike[str] | None = None, quiet_ms: float = 20.0,
                drives: Sequence[Drive] | None = None, trace: bool = False,
                max_ms: float | None = None, timeout: float = 120.0,
-               controller: str = "redesign") -> ScriptRun:
+               controller: str = "redesign", resend_full: bool = False) -> ScriptRun:
     """Run commands through the harness's stdin/stdout mode; deterministic, cycle exact.
 
     Each command is sent after the reply to the previous one (or ``quiet_ms`` of simulated
     silence, for input that gets no reply: a real-time byte followed by a newline, ``"!\n"``,
-    is sent alone and is followed by ``quiet_ms`` of simulated time).  ``controller`` picks the
-    firmware build (:data:`CONTROLLERS`).
+    is sent alone and is followed by ``quiet_ms`` of simulated time).  With ``resend_full`` a
+    command answered ``error:16`` (queue full) is sent again at once, as :meth:`MBot.segment`
+    does, so that a script streams more segments than the queue holds.  ``controller`` picks
+    the firmware build (:data:`CONTROLLERS`).
     """
     elf = build_firmware(controller)
     with tempfile.TemporaryDirectory(prefix="mbot-script-") as scratch:
@@ -399,6 +401,8 @@ def run_script(commands: Iterable[str], plant: str = "drive",
             args += ["--max-ms", str(float(max_ms))]
         if trace:
             args += ["--trace", str(Path(scratch) / "trace.csv")]
+        if resend_full:
+            args.append("--resend-full")
         result = subprocess.run([*args, str(elf)], input="".join(commands).encode("latin-1"),
                                 capture_output=True, timeout=timeout)
         if result.returncode != 0:

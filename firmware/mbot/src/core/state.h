@@ -47,11 +47,17 @@ enum : uint8_t {
 constexpr int32_t kHardLimitMarginSub = 2913;
 
 // Planned motion toward a limit ends kLimitInsetSub inside it when its target is closer to it
-// than that (0.3 deg): the joint loops of §4.2 stop within about 0.3 deg of a profiled target under the
-// drives' friction (0.2 deg beyond it on joints 5-6, whose outer loop runs last),
-// and the plant angle stays within 0.1 deg of the limit.  The status reports the target as
-// commanded.
+// than that.  The thesis's loops of §4.2 stop within about 0.3 deg of a profiled target under
+// the drives' friction (0.2 deg beyond it on joints 5-6, whose outer loop runs last): 0.3 deg,
+// so that the plant angle stays within 0.1 deg of the limit.  The redesign (Chapter 8) rests
+// within one sensor count of its target without overshoot, so every target inside the limits
+// is reached as commanded (no inset; tests/test_firmware_safety.py and test_redesign_fil.py).
+// The status reports the target as commanded.
+#if defined(MBOT_CONTROLLER_THESIS)
 constexpr int32_t kLimitInsetSub = 3495;
+#else
+constexpr int32_t kLimitInsetSub = 0;
+#endif
 
 // One streamed segment: all six joints move to `end` over `ticks` outer periods, each joint's
 // reference stepping by step (Q8 sub-counts per outer period), which grows by accel (Q8) each
