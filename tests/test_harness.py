@@ -17,10 +17,10 @@ from mbotlib.controller.client import BAUD_RATE, MBot
 #: One byte on the line, 8N1: 10 bit times [s].
 BYTE_TIME = 10 / BAUD_RATE
 CONTROL_PERIOD = firmware.firmware_constants()["kInnerPeriodUs"] * 1e-6
-#: The firmware latches the stop in the receive interrupt, decides the hold at the end of the
-#: next control tick (whose interrupt entry leads its sampling instant by 32 us, during which
-#: the receive interrupt waits) and controls to it from the tick after that.
-STOP_BOUND = 2 * CONTROL_PERIOD + 32e-6
+#: The firmware latches the stop in the receive interrupt; the next control tick, before its
+#: joints run, holds the measured positions with every velocity reference at 0 (issue: at most
+#: one control period after the byte, plus the byte time in which the tick may be entered).
+STOP_BOUND = CONTROL_PERIOD + BYTE_TIME
 
 
 def _harness(*args, **kwargs):
@@ -217,6 +217,43 @@ def test_mbot_stop_method_during_a_long_move(seed):
     move_end = _first_after(trace, move)
     assert trace.received[move_end, 1] == ord("!")
     assert _stop_latency(trace, trace.received[move_end - 1, 0]) <= STOP_BOUND
+
+
+def _brake_latency(trace, delivered):
+    """Simulated time [s] from the stop byte at cycle ``delivered`` until the drive of every
+    joint moving then (> 0.2 rad/s) has been written a voltage against its motion."""
+    tick = np.searchsorted(trace.tick_cycle, delivered) - 1
+    latest = 0
+    for joint in range(6):
+        speed = trace.omega[tick, joint]
+        if abs(speed) < 0.2:
+            continue
+        rows = trace.dac[(trace.dac[:, 1] == joint) & (trace.dac[:, 0] > delivered)]
+        braking = rows[np.sign(sim.dac_volts(rows[:, 2])) == -np.sign(speed)]
+        assert braking.size, f"joint {joint + 1} never brakes"
+        latest = max(latest, int(braking[0, 0]) - delivered)
+    assert latest, "no joint was moving at the stop"
+    return latest / firmware.clock_hz()
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_stop_brakes_every_drive_of_a_profiled_move(seed):
+    """A G3 move of all six joints, stopped at a random instant (accelerating, cruising or
+    braking): within STOP_BOUND of the stop byte every moving joint's drive brakes.  (Holding
+    the profile's reference instead left each velocity reference to its next outer period and
+    the joints driving on toward the frozen reference for milliseconds.)"""
+    rng = np.random.default_rng(400 + seed)
+    with sim.Simulator(trace=True, speed=1.0) as simulator:  # (the move lasts ~0.5 s)
+        with MBot(simulator.port, timeout=3) as bot:
+            bot.command(protocol.all_joints_command([float(v) for v in rng.uniform(30, 45, 6)]))
+            time.sleep(float(rng.uniform(0.02, 0.3)))
+            bot.stop()
+            assert bot.status().state == "stop"
+    trace = simulator.trace
+    stops = trace.received[trace.received[:, 1] == ord("!")]
+    latency = _brake_latency(trace, int(stops[0, 0]))
+    print(f"seed {seed}: stop byte on the line -> every drive braking {latency * 1e6:.1f} us")
+    assert latency <= STOP_BOUND
 
 
 def test_simulator_is_a_context_with_a_port():

@@ -12,6 +12,14 @@ void discard_stream(State& s) {
   s.epoch = static_cast<uint8_t>(s.epoch + 1);
 }
 
+void hold_measured(State& s) {
+  for (Joint& joint : s.joint) {
+    joint.step.target = joint.step.position() * 256;
+    joint.step.velocity_reference = 0;
+  }
+  discard_stream(s);
+}
+
 void set_limit_window(Joint& joint) {
   // position(counts) in [lower - margin, upper + margin] <=> counts - low in [0, span] modulo
   // one turn, with low = ceil((lower - margin + offset) / 256) and the top likewise floored.

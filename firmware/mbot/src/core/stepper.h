@@ -24,6 +24,7 @@ void acquire(State& s);       // boot or reset: hold the measured positions, che
 // loop, in a critical section, whenever the offset changes).
 void set_limit_window(Joint& joint);
 void discard_stream(State& s);  // stop where the reference is: no segment, no feed-forward
+void hold_measured(State& s);   // the immediate stop: no segment, hold the measured positions
 
 // (Inline: they run once per tick, in the timer interrupt.)
 
@@ -120,11 +121,13 @@ inline void begin_tick(State& s) {
   // phase 3, before all of them.
   static const uint8_t kOuterMasks[kOuterDivider] = {0x03, 0x0C, 0x30, 0x00};
   s.outer = kOuterMasks[s.phase];
-  // The immediate stop: the references stop where they are, this very tick (instead of the
-  // stream's step, so that the tick is no longer for it).
+  // The immediate stop, this very tick (instead of the stream's step, so that the tick is no
+  // longer for it): no segment, each joint held where it was measured, and every velocity
+  // reference 0 before the joints run, so that every drive brakes now rather than at its next
+  // outer period toward a reference still ahead of it.
   if (s.freeze_request) {
     s.freeze_request = 0;
-    discard_stream(s);
+    hold_measured(s);
   } else if (s.phase == kOuterDivider - 1) {
     step_stream(s);
   } else if (s.accel_pending) {
