@@ -253,10 +253,16 @@ TEST(immediate_stop_resume_and_reset) {
   // ... and the stop byte in the middle of a command acts at once and leaves the command intact
   CHECK_STR(bench.send("G4 a1 !b5;"), "error:12 stopped\r\n");
   const double moved[6] = {11.25, 5.625, 5.625, 11.25, 11.25, 11.25};
-  bench.ticks(8, moved, dac);
+  // the next tick brakes every drive (velocity references 0, before the joints run) ...
+  bench.ticks(1, moved, dac);
+  for (int j = 0; j < 6; ++j) CHECK_EQ(bench.state.joint[j].step.velocity_reference, 0);
+  CHECK_EQ(bench.state.joint[0].step.target, reference);
+  // ... and within an outer period each joint holds where it is measured
+  bench.ticks(7, moved, dac);
   std::string status = status_of(bench);
   CHECK(status.find("<stop|") == 0);
-  CHECK_EQ(bench.state.joint[0].step.target, reference);  // the references stop where they are
+  CHECK_EQ(bench.state.joint[0].step.target, mdeg_to_sub_counts(11250) * 256);
+  CHECK_EQ(bench.state.joint[1].step.target, mdeg_to_sub_counts(5625) * 256);
   CHECK(status.find("|queue:0>") != std::string::npos);
   CHECK_EQ(flags_of(status) & (kFlagStopped | kFlagCalibrationDefault), 17);
   CHECK_STR(bench.send("~G4 a1 b5;"), "ok\r\n");

@@ -3,6 +3,7 @@
 #include <math.h>
 
 #include "critical.h"
+#include "stepper.h"
 
 namespace mbot {
 namespace planner {
@@ -76,6 +77,7 @@ Error move(State& s, const int32_t* targets_mdeg, uint8_t first, uint8_t count, 
     CriticalSection guard;
     const Error refused = motion_refused(s);
     if (refused != Error::None) return refused;
+    stepper::complete_hold(s);
     before = s.epoch;
     cancel(s);
     for (uint8_t j = 0; j < kJoints; ++j) start[j] = s.joint[j].step.target_sub_counts();
@@ -175,6 +177,7 @@ Error queue_segment(State& s, const int32_t* end_mdeg, int32_t duration_millis, 
     if (static_cast<uint8_t>(s.head - s.tail) >= kSegmentQueueLength) return Error::QueueFull;
     epoch = s.epoch;
     if (epoch != s.planned_epoch) {
+      stepper::complete_hold(s);
       for (uint8_t j = 0; j < kJoints; ++j) start[j] = s.joint[j].step.target_sub_counts();
     }
   }

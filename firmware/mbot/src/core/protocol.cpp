@@ -23,7 +23,7 @@ bool realtime(State& s, uint8_t byte) {
   switch (byte) {
     case kStopByte:
       s.stop_latched = 1;
-      s.freeze_request = 1;
+      s.stop_request = kStopBrake;
       return true;
     case kResumeByte:
       s.stop_latched = 0;

@@ -29,6 +29,9 @@ enum class Mode : uint8_t { Init, Idle, Run, Stop, Fault };
 // SensorStatus), or the joint beyond its hard limit margin.
 enum class JointFault : uint8_t { None = 0, Parity = 1, ErrorFlag = 2, NoResponse = 3, Limit = 4 };
 
+// State::stop_request: the stop byte arrived (the lower bits: the holds still to take).
+constexpr uint8_t kStopBrake = 0x80;
+
 // Bits of State::flags and Status::flags.
 enum : uint8_t {
   kFlagStopped = 1,             // the immediate stop is latched
@@ -110,7 +113,10 @@ struct State {
   volatile uint8_t tick_count = 0;  // for consistent snapshots without disabling the tick
   // Written by the receive interrupt.
   volatile uint8_t stop_latched = 0;
-  volatile uint8_t freeze_request = 0;
+  // The immediate stop: kStopBrake from the receive interrupt; then bit j while joint j still
+  // holds the reference it had (the tick at its outer phase, or the main loop in a critical
+  // section before it plans, sets it to the measured position: stepper::hold_step).
+  volatile uint8_t stop_request = 0;
   volatile uint8_t reset_request = 0;
   volatile uint8_t input_overflow = 0;
   volatile uint8_t tick_overrun = 0;

@@ -12,12 +12,36 @@ void discard_stream(State& s) {
   s.epoch = static_cast<uint8_t>(s.epoch + 1);
 }
 
-void hold_measured(State& s) {
-  for (Joint& joint : s.joint) {
-    joint.step.target = joint.step.position() * 256;
-    joint.step.velocity_reference = 0;
+namespace {
+void hold_measured(Joint& joint) { joint.step.target = joint.step.position() * 256; }
+}  // namespace
+
+void stop_step(State& s) {
+  if (s.stop_request & kStopBrake) {
+    for (Joint& joint : s.joint) {
+      joint.step.velocity_reference = 0;
+      joint.step.feedforward = 0;
+    }
+    s.tail = s.head;
+    s.running = s.finishing = s.accel_pending = false;
+    s.epoch = static_cast<uint8_t>(s.epoch + 1);
+    s.stop_request = (1u << kJoints) - 1;
+    s.outer = 0;
+    return;
   }
-  discard_stream(s);
+  const uint8_t now = s.stop_request & s.outer;
+  s.stop_request = static_cast<uint8_t>(s.stop_request & ~now);
+  s.outer = static_cast<uint8_t>(s.outer & ~now);
+  for (uint8_t j = 2 * s.phase; j < 2 * s.phase + 2 && j < kJoints; ++j) {  // (kOuterMasks)
+    if (now & (1u << j)) hold_measured(s.joint[j]);
+  }
+}
+
+void complete_hold(State& s) {
+  for (uint8_t j = 0; j < kJoints; ++j) {
+    if (s.stop_request & (1u << j)) hold_measured(s.joint[j]);
+  }
+  s.stop_request &= kStopBrake;
 }
 
 void set_limit_window(Joint& joint) {
@@ -46,7 +70,7 @@ void acquire(State& s) {
   }
   discard_stream(s);
   s.phase = 0;
-  s.freeze_request = 0;
+  s.stop_request = 0;
   s.initialized = true;
 }
 
@@ -76,6 +100,8 @@ void run_rare_joints(State& s, const uint16_t frames[kJoints]) {
 
 uint8_t tick(State& s, const uint16_t frames[kJoints], uint16_t dac[kJoints]) {
   begin_tick(s);
+  s.bad = 0;
+  s.saturated = false;
   for (uint8_t j = 0, bit = 1; j < kJoints; ++j, bit <<= 1) dac[j] = tick_joint(s, j, bit, frames[j]);
   return end_tick(s);
 }

@@ -24,7 +24,15 @@ void acquire(State& s);       // boot or reset: hold the measured positions, che
 // loop, in a critical section, whenever the offset changes).
 void set_limit_window(Joint& joint);
 void discard_stream(State& s);  // stop where the reference is: no segment, no feed-forward
-void hold_measured(State& s);   // the immediate stop: no segment, hold the measured positions
+// The immediate stop, in the tick after the stop byte: no segment, and every velocity
+// reference 0 before the joints run, so that every drive brakes at once (rather than at its
+// next outer period, toward a reference still ahead of it); then each joint holds where it is
+// measured, taken at its next outer tick in place of Eq. (102) (spread, so that no tick is
+// longer for it).  begin_tick() calls it while State::stop_request is set.
+void stop_step(State& s);
+// The main loop, in a critical section, before it plans from the references: the holds still
+// pending, at once.
+void complete_hold(State& s);
 
 // (Inline: they run once per tick, in the timer interrupt.)
 
@@ -108,8 +116,6 @@ inline void begin_tick(State& s) {
     s.tick_overrun = 0;
     s.initialized = false;
   }
-  s.bad = 0;
-  s.saturated = false;
   if (!s.initialized) {  // boot or reset: acquire the positions, drives off for this tick
     s.acquiring = true;
     s.fast = s.outer = 0;
@@ -121,13 +127,10 @@ inline void begin_tick(State& s) {
   // phase 3, before all of them.
   static const uint8_t kOuterMasks[kOuterDivider] = {0x03, 0x0C, 0x30, 0x00};
   s.outer = kOuterMasks[s.phase];
-  // The immediate stop, this very tick (instead of the stream's step, so that the tick is no
-  // longer for it): no segment, each joint held where it was measured, and every velocity
-  // reference 0 before the joints run, so that every drive brakes now rather than at its next
-  // outer period toward a reference still ahead of it.
-  if (s.freeze_request) {
-    s.freeze_request = 0;
-    hold_measured(s);
+  // The immediate stop (instead of the stream's step, so that the tick is no longer for it;
+  // no segment runs until the holds are taken): see stop_step.
+  if (s.stop_request) {
+    stop_step(s);
   } else if (s.phase == kOuterDivider - 1) {
     step_stream(s);
   } else if (s.accel_pending) {
@@ -147,6 +150,7 @@ inline uint16_t tick_joint(State& s, uint8_t joint, uint8_t bit, uint16_t frame)
   return tick_joint_rarely(s, joint, frame);
 }
 
+// (It sets bad and saturated, which tick() clears before its joints run.)
 inline void after_joints(State& s, const uint16_t frames[kJoints], uint8_t bad, bool saturated) {
   s.saturated = saturated;
   s.bad = bad;
@@ -161,13 +165,12 @@ inline uint8_t end_tick(State& s) {
     acquire(s);
   } else {
     // (a faulted joint is not driven and not checked)
-    // two joints a tick, each every 3.2 ms: joints 1-2 on the stream's tick, 3-4 and 5-6 with
-    // their outer loops (the tick after the stream's finishes an accelerating step; constant
-    // indices: the AVR addresses each joint directly)
+    // each joint every 3.2 ms: 1, 3 and 4 on the tick of joints 3-4's outer loops, 2, 5 and 6
+    // on that of 5-6 (the stream's tick and the one after it, which finishes an accelerating
+    // step, are the longest; constant indices: the AVR addresses each joint directly)
     switch (s.phase) {
-      case 3: check_limit(s, 0, 0x01); check_limit(s, 1, 0x02); break;
-      case 1: check_limit(s, 2, 0x04); check_limit(s, 3, 0x08); break;
-      case 2: check_limit(s, 4, 0x10); check_limit(s, 5, 0x20); break;
+      case 1: check_limit(s, 0, 0x01); check_limit(s, 2, 0x04); check_limit(s, 3, 0x08); break;
+      case 2: check_limit(s, 1, 0x02); check_limit(s, 4, 0x10); check_limit(s, 5, 0x20); break;
       default: break;
     }
     // A new fault (that joint's drive is off): the others stop where their reference is.
