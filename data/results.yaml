@@ -59,7 +59,7 @@ results:
   unit: counts
   kind: upper-bound
   target: 1.0
-  ours: 0.69
+  ours: 0.58
   tolerance:
     abs: 0
   regression:
@@ -85,7 +85,7 @@ results:
   unit: counts
   kind: upper-bound
   target: 1.0
-  ours: 0.91
+  ours: 0.94
   tolerance:
     abs: 0
   regression:
@@ -98,7 +98,7 @@ results:
   unit: rad
   kind: upper-bound
   target: 0.001
-  ours: 0.00057
+  ours: 0.00069
   tolerance:
     abs: 0
   regression:
@@ -111,7 +111,7 @@ results:
   unit: us
   kind: upper-bound
   target: 200
-  ours: 196.44
+  ours: 197.5
   tolerance:
     abs: 0
   regression:

@@ -10,7 +10,8 @@ from mbotlib.controller import fil
 from mbotlib.kinematics import mbot
 
 PAIRS = 8
-DURATION = 2.5  # simulated [s]: the longest step (90 deg at 7.6 rad/s) and a second of rest
+DURATION = 2.5  # simulated [s]: the longest step (90 deg, profiled at 3.5 rad/s and 15 rad/s^2:
+#                 0.68 s), its settling, and the second of rest that is measured
 
 
 @pytest.mark.parametrize("seed", range(PAIRS))
