@@ -38,7 +38,7 @@ from .firmware import (
     sensor_counts,
     sub_counts_per_turn,
 )
-from .sim import PLANT_STEP, Trace
+from .sim import PLANT_STEP, ScriptRun, Trace
 
 Array = NDArray[np.float64]
 
@@ -185,6 +185,26 @@ def run_stream(port: str, t_knots: ArrayLike, knots_deg: ArrayLike, joint: int =
 
 
 # --- the two sides on one time base ----------------------------------------------------
+
+def stream_script_run(t_knots: ArrayLike, knots_deg: ArrayLike, pose: Sequence[float],
+                      joint: int = 1, controller: str = "redesign",
+                      settle_ms: float = 300.0) -> ScriptRun:
+    """Stream knots for ``joint`` (the others hold at ``pose``, where the run starts) as G7
+    segments through the harness's deterministic mode, each sent as the reply to the one before
+    arrives and again at once while the queue is full (``error:16``), as :class:`MBot` does;
+    then ``settle_ms`` of quiet.  The run, with its trace, is a function of the input alone."""
+    from . import sim
+
+    t = np.asarray(t_knots, dtype=float)
+    knots = np.asarray(knots_deg, dtype=float)
+    script = []
+    for k in range(1, t.size):
+        q = [float(v) for v in pose]
+        q[joint - 1] = float(knots[k])
+        script.append(protocol.segment_command(q, t[k] - t[k - 1], more=k < t.size - 1) + "\n")
+    return sim.run_script(script, pose=list(pose), trace=True, quiet_ms=settle_ms,
+                          controller=controller, resend_full=True)
+
 
 @dataclass(frozen=True)
 class FilResponse:
@@ -353,11 +373,9 @@ def fig_6_8_tracking(controller: str = "redesign", duration: float = 1.0, points
                      hold: float = 0.1, dwell: float = 0.5) -> Tracking:
     """§6.4's test (Fig. 6.8): joint 1 from 1° to 57° (``lspb_test_hw``) along an LSPB of
     ``duration`` streamed as ``points`` G7 segments after a ``hold``, then a ``dwell``; run in the
-    harness's deterministic mode, which sends a segment again while the queue is full, as MBot
-    does (the Chapter 6 notebook streams the same knots through MBot on the pty)."""
+    harness's deterministic mode (:func:`stream_script_run`)."""
     from ..data import scalar
     from ..trajectory import lspb
-    from . import sim
 
     start_deg, end_deg = (float(v) for v in np.asarray(scalar("lspb_test_hw").value))
     t_knots, knots = stream_knots(duration, math.radians(start_deg), math.radians(end_deg),
@@ -365,14 +383,8 @@ def fig_6_8_tracking(controller: str = "redesign", duration: float = 1.0, points
     lspb_start, lspb_duration = t_knots[1], t_knots[-1] - t_knots[1]
     t_knots, knots = np.append(t_knots, t_knots[-1] + dwell), np.append(knots, knots[-1])
     knots_deg = np.degrees(knots)
-    script = []
-    for k in range(1, len(t_knots)):
-        q = [0.0] * 6
-        q[0] = knots_deg[k]
-        script.append(protocol.segment_command(q, t_knots[k] - t_knots[k - 1],
-                                               more=k < len(t_knots) - 1) + "\n")
-    run = sim.run_script(script, pose=[start_deg, 0, 0, 0, 0, 0], trace=True, quiet_ms=300.0,
-                         controller=controller, resend_full=True)
+    run = stream_script_run(t_knots, knots_deg, [start_deg, 0, 0, 0, 0, 0],
+                            controller=controller)
     assert run.trace is not None
     response = fil_response(run.trace, 1)
     reference = stream_reference(response.start_counts, knots_deg, t_knots)
