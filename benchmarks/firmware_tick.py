@@ -42,7 +42,8 @@ def host_load(seconds: float) -> dict:
             bot.joints(poses[k % 3])
             for _ in range(3):
                 bot.status()
-            bot.segment([20 + k % 40, 10, 10, 30, 30, 30], 0.0256)
+            # (a segment the joints can stop at the end of, as in serial_load_script)
+            bot.segment([20 + k % 40, 10, 10, 30, 30, 30], 0.256)
             bot.status()
             k += 1
     return simulator.report
