@@ -10,7 +10,7 @@ One concept per module:
 * Chapter 3: ``registration``;
 * Chapter 4 and Appendix A: ``identification``, ``drive``, ``control`` (design),
   ``simulation`` (the cascaded loop in time);
-* Chapter 6: ``resolved_rate``; ``runtime`` (allocator setting).
+* Chapter 6: ``resolved_rate``; ``runtime`` (an opt-in allocator setting).
 
 Two layers sit on top of these and are never imported by them:
 

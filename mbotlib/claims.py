@@ -55,7 +55,9 @@ from typing import Any
 import numpy as np
 import yaml
 
+from . import report
 from .data import DataError, data_dir
+from .report import brief
 
 STATUSES = ("reproduced", "deviates", "not-reproducible")
 #: How a status is shown: in ``Claim.summary()`` under each check, and in the tables.
@@ -142,23 +144,18 @@ class Claim:
             out.append(f"a {self.status!r} claim needs a note giving the cause")
         return out
 
+    def shown(self, value: Any) -> str:
+        """``value`` at the digits its tolerance justifies (:func:`.report.tolerance_step`)."""
+        if (value is None or isinstance(value, str) or self.kind == "expression"
+                or self.thesis is None or np.shape(value) != np.shape(self.thesis)):
+            return brief(value)
+        return report.number(value, step=report.tolerance_step(self.thesis, self.tolerance))
+
     def summary(self) -> str:
         mark = MARKS.get(self.status, "?")
         unit = "" if self.unit in ("-", "") else f" {self.unit}"
         return (f"{mark} {self.id} [{self.source}] {self.quantity}: thesis {brief(self.thesis)}"
-                f"{unit}, ours {brief(self.ours)}{unit} — {self.status}")
-
-
-def brief(value: Any) -> str:
-    """A value for display: numbers to 6 significant digits, formulas as text, None as —."""
-    if value is None:
-        return "—"
-    if isinstance(value, str):
-        return value
-    array = np.asarray(value, dtype=float)
-    if array.ndim == 0:
-        return f"{float(array):.6g}"
-    return "[" + ", ".join(f"{v:.6g}" for v in array.ravel()) + "]"
+                f"{unit}, ours {self.shown(self.ours)}{unit} — {self.status}")
 
 
 def _close(kind: str, ours: Any, thesis: Any, tolerance: dict[str, float]) -> bool:
@@ -192,8 +189,9 @@ def _same(label: Any, thesis: Any) -> bool:
         return False
 
 
-def _as_plain(value: Any, kind: str) -> Any:
-    """A value as stored in YAML: str for expressions, float or nested lists of floats."""
+def _as_plain(value: Any, kind: str, regression: dict[str, float] | None = None) -> Any:
+    """A value as stored in YAML: str for expressions, floats to 12 digits; below the
+    ``regression``'s ``abs`` 0, so residual noise (alignment, SIMD, threads) records the same."""
     if value is None:
         return None
     if kind == "expression":
@@ -201,6 +199,7 @@ def _as_plain(value: Any, kind: str) -> Any:
     array = np.asarray(value, dtype=float)
     if not np.all(np.isfinite(array)):
         raise ClaimError(f"value {value!r} is not finite")
+    array = np.where(np.abs(array) < (regression or {}).get("abs", 0.0), 0.0, array)
     rounded = np.vectorize(lambda v: float(f"{v:.12g}"))(array) if array.size else array
     return float(rounded) if array.ndim == 0 else rounded.tolist()
 
@@ -316,8 +315,9 @@ def _verify(claim: Claim, value: Any, record: Any) -> Claim:
             raise ClaimError(f"{claim_id}: no value given, but the claim is {claim.status!r}")
     elif claim.ours is None:
         raise ClaimError(f"{claim_id}: no committed 'ours'; run `make ledger` to record it")
-    elif not _close(claim.kind, _as_plain(value, claim.kind), claim.ours, claim.regression):
-        raise ClaimError(f"{claim_id}: our value {brief(_as_plain(value, claim.kind))} no longer "
+    elif not _close(claim.kind, plain := _as_plain(value, claim.kind, claim.regression),
+                    claim.ours, claim.regression):
+        raise ClaimError(f"{claim_id}: our value {brief(plain)} no longer "
                          f"matches the committed ours={brief(claim.ours)} "
                          f"(bound {claim.regression}); re-record with `make ledger` if the change "
                          "is intended")
@@ -330,7 +330,7 @@ def _verify(claim: Claim, value: Any, record: Any) -> Claim:
 def _record(claim: Claim, value: Any) -> Claim:
     """Write ``value`` as the claim's ``ours`` in its ledger file, and derive the status."""
     assert claim.file is not None
-    plain = _as_plain(value, claim.kind)
+    plain = _as_plain(value, claim.kind, claim.regression)
     with open(claim.file, "r+", encoding="utf-8") as handle:
         fcntl.flock(handle, fcntl.LOCK_EX)
         raw = yaml.safe_load(handle.read())

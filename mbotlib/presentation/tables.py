@@ -7,10 +7,12 @@ from collections.abc import Iterable, Sequence
 
 import numpy as np
 
+from ..report import number
+
 
 def _cell(value: object, digits: int | None) -> str:
     if digits is not None and isinstance(value, float | np.floating):
-        return f"{value:.{digits}f}"
+        return number(value, f".{digits}f")
     return str(value).replace("|", "\\|").replace("\n", " ")
 
 
