@@ -247,7 +247,8 @@ def test_stop_brakes_every_drive_of_a_profiled_move(seed):
     profile's reference instead left each velocity reference to its next outer period and the
     joints driving on toward the frozen reference for milliseconds.)"""
     rng = np.random.default_rng(400 + seed)
-    wait = [protocol.STATUS_QUERY + "\n"] * int(rng.integers(3, 7)) + [";\n"] * int(rng.integers(0, 60))
+    wait = [protocol.STATUS_QUERY + "\n"] * int(rng.integers(3, 7))
+    wait += [";\n"] * int(rng.integers(0, 60))
     script = [protocol.all_joints_command([float(v) for v in rng.uniform(40, 45, 6)]) + "\n",
               *wait, "!\n"]
     run = sim.run_script(script, quiet_ms=50, trace=True)
