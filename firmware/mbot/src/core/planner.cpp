@@ -75,9 +75,9 @@ Error move(State& s, const int32_t* targets_mdeg, uint8_t first, uint8_t count, 
     // other joints stop there too) and adds to a step move in progress (the other joints keep
     // their targets).  (Short: it delays the tick's entry, which the spin absorbs.)
     CriticalSection guard;
+    stepper::complete_hold(s);
     const Error refused = motion_refused(s);
     if (refused != Error::None) return refused;
-    stepper::complete_hold(s);
     before = s.epoch;
     cancel(s);
     for (uint8_t j = 0; j < kJoints; ++j) start[j] = s.joint[j].step.target_sub_counts();
@@ -172,12 +172,12 @@ Error queue_segment(State& s, const int32_t* end_mdeg, int32_t duration_millis, 
   uint8_t epoch;
   {
     CriticalSection guard;
+    stepper::complete_hold(s);
     const Error refused = motion_refused(s);
     if (refused != Error::None) return refused;
     if (static_cast<uint8_t>(s.head - s.tail) >= kSegmentQueueLength) return Error::QueueFull;
     epoch = s.epoch;
     if (epoch != s.planned_epoch) {
-      stepper::complete_hold(s);
       for (uint8_t j = 0; j < kJoints; ++j) start[j] = s.joint[j].step.target_sub_counts();
     }
   }

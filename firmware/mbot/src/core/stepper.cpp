@@ -13,7 +13,15 @@ void discard_stream(State& s) {
 }
 
 namespace {
-void hold_measured(Joint& joint) { joint.step.target = joint.step.position() * 256; }
+// Hold the joint where it is measured.  A joint read beyond the hard margin keeps its
+// reference (planned inside the limits) instead, so that no reference is ever outside the
+// margin; its limit check latches the fault within the outer period (16-bit test on the raw
+// counts, as check_limit's).
+void hold_measured(Joint& joint) {
+  const uint16_t inside =
+      static_cast<uint16_t>(joint.step.estimator.previous_ - joint.limit_low_counts) & (kSensorCounts - 1);
+  if (inside <= joint.limit_span_counts) joint.step.target = joint.step.position() * 256;
+}
 }  // namespace
 
 void stop_step(State& s) {
