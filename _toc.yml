@@ -8,6 +8,7 @@ parts:
     chapters:
       - file: book/howto
       - file: book/reproduction_report
+      - file: book/errata
   - caption: Chapters
     numbered: false   # the chapter titles carry the thesis numbers
     chapters:
@@ -28,4 +29,6 @@ parts:
       - file: notebooks/appB_use_case
       - file: notebooks/appC_commands
       - file: notebooks/appD_scripts
+      - file: book/symbols
+      - file: book/api
       - file: book/bibliography

@@ -24,7 +24,7 @@ figures:
 - {number: "2.5", caption: "Inertia loading with payload", status: regenerated,
    notebook: ch02_dynamics, name: fig-2-5, reason: "The 30 g payload as a point mass at the wrist (its centre is not published)."}
 - {number: "2.6", caption: "Diagram of the trajectory generator", status: redrawn,
-   notebook: ch02_dynamics, name: [fig-2-6, fig-2-6-2], reason: "The generator of §2.9 as a block diagram."}
+   notebook: ch02_dynamics, name: [fig-2-6, fig-trajectory-examples], reason: "The generator of §2.9 as a block diagram."}
 - {number: "4.1", caption: "Diagram of the control system outline", status: redrawn,
    notebook: ch04_controller_design, name: fig-4-1, reason: "Drawn from §4 (trajectory generator, controller, PWM amplifier, motor, sensor)."}
 - {number: "4.2", caption: "Diagram of the drive model", status: redrawn,
@@ -82,7 +82,7 @@ figures:
 - {number: "6.7", caption: "Error in trajectory following", status: regenerated,
    notebook: ch06_results, name: fig-6-7, reason: "Same runs as Figure 6.6."}
 - {number: "6.8", caption: "Drive trajectory following waveforms", status: substitute, ledger: ch6.fig6_8.measured,
-   notebook: ch06_results, name: [fig-6-8, fig-6-8-2], reason: "The measured datasets M1..M6 are not published; the firmware in the loop (simulated MCU and drive) is shown instead."}
+   notebook: ch06_results, name: [fig-6-8, fig-positioning-error], reason: "The measured datasets M1..M6 are not published; the firmware in the loop (simulated MCU and drive) is shown instead."}
 - {number: "6.9", caption: "Plot of manipulator point markings", status: regenerated,
    notebook: ch03_registration, name: fig-6-9, reason: "Table 6.1 and this registration; the printed target deviates (ch6.table6_1.set_position)."}
 - {number: "A.7.1", caption: "Motor current vs. voltage", status: regenerated,

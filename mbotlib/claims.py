@@ -152,10 +152,10 @@ class Claim:
         return report.number(value, step=report.tolerance_step(self.thesis, self.tolerance))
 
     def summary(self) -> str:
-        mark = MARKS.get(self.status, "?")
+        """The status first, then ours and the thesis's value, then what the claim is."""
         unit = "" if self.unit in ("-", "") else f" {self.unit}"
-        return (f"{mark} {self.id} [{self.source}] {self.quantity}: thesis {brief(self.thesis)}"
-                f"{unit}, ours {self.shown(self.ours)}{unit} — {self.status}")
+        return (f"{MARKS.get(self.status, '?')} {self.status}: ours {self.shown(self.ours)}{unit}, "
+                f"thesis {brief(self.thesis)}{unit} — {self.id} [{self.source}] {self.quantity}")
 
 
 def _close(kind: str, ours: Any, thesis: Any, tolerance: dict[str, float]) -> bool:

@@ -1,6 +1,6 @@
 """Numbers as the book's checked cells print them: the same text on every x86-64 machine.
 
-nbval compares the printed text of the cells marked ``# NBVAL_CHECK_OUTPUT`` with the committed
+nbval compares the printed text of the cells tagged ``nbval-check-output`` with the committed
 outputs, so that text must not depend on floating-point noise (the SIMD kernels numpy
 dispatches, the code path OpenBLAS takes, the number of threads).  Every number such a cell
 prints goes through :func:`number` (a value at a stated precision, or at the precision a

@@ -305,3 +305,17 @@ def test_readme_states_the_ledger_counts():
     readme = " ".join((ROOT / "README.md").read_text(encoding="utf-8").split())
     expected = ledger_tables.readme_counts()
     assert expected in readme, f"README.md should say: {expected}"
+
+
+
+def test_summary_puts_the_status_first(ledger_dir):
+    """The status leads, then ours and the thesis's value; the rest may wrap."""
+    line = claims.check("t.good", 10.02).summary()
+    assert line.startswith("✓ reproduced: ours 10.02 mm, thesis 10 mm — t.good ")
+
+
+def test_markdown_table_links_each_claim_and_folds_its_note(ledger_dir):
+    table = ledger_tables.claims_table([claims.get("t.good")]).splitlines()
+    assert table[0] == "| status | claim | thesis | ours | evidence | note |"
+    assert "{claim}`t.good`" in table[2] and 'data-status="reproduced"' in table[2]
+

@@ -24,8 +24,8 @@ def _notebook():
     cells = [nbformat.v4.new_markdown_cell("# Title\n\nText with `code`.\n\n$$x^2$$"),
              nbformat.v4.new_code_cell("import numpy as np\n\n\nprint(np.pi)",
                                        metadata={"mystnb": caption}),
-             nbformat.v4.new_code_cell("# NBVAL_CHECK_OUTPUT\nprint(1)",
-                                       metadata={"tags": ["hide-input"],
+             nbformat.v4.new_code_cell("print(1)",
+                                       metadata={"tags": ["hide-input", "nbval-check-output"],
                                                  "execution": {"iopub": "x"}})]
     notebook = nbformat.v4.new_notebook(cells=cells)
     notebook.cells[2].outputs = [nbformat.v4.new_output("stream", text="1\n")]
@@ -38,7 +38,8 @@ def test_round_trip_keeps_cells_metadata_and_ids(tool, tmp_path):
     tool.to_script(tmp_path / "a.ipynb", tmp_path / "a.py")
     script = (tmp_path / "a.py").read_text()
     assert script.startswith("# %% [markdown]\n# # Title")       # no notebook header
-    assert '# %% mystnb={"figure"' in script and 'tags=["hide-input"]' in script
+    assert '# %% mystnb={"figure"' in script
+    assert 'tags=["hide-input", "nbval-check-output"]' in script
     assert "execution" not in script
     tool.from_script(tmp_path / "a.py", tmp_path / "a.ipynb")
     back = nbformat.read(tmp_path / "a.ipynb", as_version=4)
@@ -46,7 +47,7 @@ def test_round_trip_keeps_cells_metadata_and_ids(tool, tmp_path):
     assert [(c.cell_type, c.source, c.id) for c in back.cells] == [
         (c.cell_type, c.source, c.id) for c in original.cells]
     assert back.cells[1].metadata == {"mystnb": original.cells[1].metadata["mystnb"]}
-    assert back.cells[2].metadata == {"tags": ["hide-input"]}
+    assert back.cells[2].metadata == {"tags": ["hide-input", "nbval-check-output"]}
     assert back.cells[2].outputs == []                              # `execute` fills them
     assert set(back.metadata) == {"kernelspec", "language_info"}
 

@@ -27,7 +27,7 @@ from mbotlib.report import last_decade, tolerance_step
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = [*sorted((ROOT / "notebooks").glob("*.ipynb")),
              ROOT / "book" / "reproduction_report.ipynb"]
-CHECK_MARK = "# NBVAL_CHECK_OUTPUT"
+CHECK_TAG = "nbval-check-output"
 #: The MIME types nbval compares (it skips images, and so does this test).
 TEXT_TYPES = ("text/plain", "text/markdown", "text/html", "text/latex")
 #: More significant digits than this is noise for any quantity of the book.
@@ -53,8 +53,9 @@ PATTERNS = {
     "timing": re.compile(r"\b(?:elapsed|took \d|wall[- ]?(?:clock|time)|CPU time|"
                          r"\d+(?:\.\d+)? ?(?:it/s|s/it))\b", re.IGNORECASE),
 }
-#: ``✓ <id> [<source>] <quantity>: thesis <as printed> <unit>, ours <value> <unit> — <status>``
-SUMMARY = re.compile(r"^\s*[✓≠∅?] (?P<id>\S+) \[.*, ours (?P<ours>.*) — (?P<status>[\w-]+)\s*$")
+#: ``✓ <status>: ours <value> <unit>, thesis <as printed> <unit> — <id> [<source>] <quantity>``
+SUMMARY = re.compile(r"^\s*[✓≠∅?] (?P<status>[\w-]+): ours (?P<ours>.*?), thesis .* — "
+                     r"(?P<id>\S+) \[")
 
 
 def significant_digits(token: str) -> int:
@@ -144,7 +145,7 @@ def compared_outputs(path: Path) -> list[tuple[int, bool, str, str]]:
         if cell.cell_type != "code":
             continue
         number += 1
-        checked = CHECK_MARK in cell.source or "nbval-check-output" in cell.metadata.get("tags", [])
+        checked = CHECK_TAG in cell.metadata.get("tags", [])
         for output in cell.outputs:
             if output.output_type == "stream":
                 out.append((number, checked, f"stream {output.name}", output.text))
@@ -206,10 +207,10 @@ PLANTED = {
     "time of day": "started 23:04:47",
     "timing": "took 1.23 s",
     "host port": "served on 127.0.0.1:8123",
-    "claim digits": "✓ ch4.fig4_3.rise [§4.1.3, Fig. 4.3] rise: thesis 0.338 s, ours 0.33481 s "
-                    "— deviates",
-    "claim residue": "✓ ch3.eq47.least_squares [§3.1] angle: thesis 0 deg, ours 2.62861e-14 deg "
-                     "— reproduced",
+    "claim digits": "≠ deviates: ours 0.33481 s, thesis 0.338 s — ch4.fig4_3.rise "
+                    "[§4.1.3, Fig. 4.3] rise",
+    "claim residue": "✓ reproduced: ours 2.62861e-14 deg, thesis 0 deg — ch3.eq47.least_squares "
+                     "[§3.1] angle",
 }
 
 
@@ -221,9 +222,9 @@ def test_the_guard_flags_planted_fragile_output(name: str, ledger: dict[str, cla
 PORTABLE = [
     "  d4 =   0.0000 mm",
     "ch2.ik.eq11 [Eq. (11)] ...: thesis 0 rad, ours < 1e-10 rad — reproduced",
-    "✓ ch4.fig4_3.rise [§4.1.3, Fig. 4.3] rise: thesis 0.338 s, ours 0.3348 s — deviates",
-    "✓ ch4.plant.fast_pole [§4.2.1.1, p. 38] electrical pole of Eq. (87): thesis -726000 1/s, "
-    "ours -726600 1/s — reproduced",
+    "≠ deviates: ours 0.3348 s, thesis 0.338 s — ch4.fig4_3.rise [§4.1.3, Fig. 4.3] rise",
+    "✓ reproduced: ours -726600 1/s, thesis -726000 1/s — ch4.plant.fast_pole "
+    "[§4.2.1.1, p. 38] electrical pole of Eq. (87)",
     "§2.8.3, Eq. (4)-(5), Table 2.1: x -76..95 mm, G4 a1 b-3; u[k-1], M22 5.2091e-08 kg*m^2",
     "states during the pause: ['stop'] {'cos q2': 0.866}",
     "|RNEA - pinocchio| max over 500 random states: < 1e-15 N·m",

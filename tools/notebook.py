@@ -5,8 +5,9 @@
     tools/notebook.py to-script NB.ipynb SRC.py        # notebook -> percent-format script
     tools/notebook.py execute NB.ipynb [...]           # run in place, keep compared outputs
 
-The committed notebooks keep only the outputs that nbval compares (cells marked
-``# NBVAL_CHECK_OUTPUT``); the book executes them afresh, so figures are not stored twice.
+The committed notebooks keep only the outputs that nbval compares (cells tagged
+``nbval-check-output``, in a script ``# %% tags=["nbval-check-output"]``); the book executes
+them afresh, so figures are not stored twice.
 The scripts are jupytext's percent format: ``# %%`` starts a code cell and
 ``# %% [markdown]`` a markdown cell whose lines are ``# ``-prefixed; a header may carry the
 cell's metadata, e.g. ``# %% mystnb={"figure": {"caption": "Figure 2.3: ...", "name": "fig-2-3"}}``
@@ -24,7 +25,8 @@ import jupytext
 import nbformat
 from nbclient import NotebookClient
 
-CHECK_MARK = "# NBVAL_CHECK_OUTPUT"
+#: The cell tag that makes nbval compare a cell's output under ``--nbval-lax``.
+CHECK_TAG = "nbval-check-output"
 KERNEL = {"name": "python3", "display_name": "Python 3", "language": "python"}
 #: The script carries the cells and their metadata (captions, tags), not the notebook's.
 SCRIPT_FORMAT = {"extension": ".py", "format_name": "percent",
@@ -87,7 +89,7 @@ def execute(nb: Path) -> None:
         count += 1
         # nbval refuses outputs of a cell without an execution count.
         cell.execution_count = count
-        if CHECK_MARK not in cell.source:
+        if CHECK_TAG not in cell.metadata.get("tags", []):
             cell.outputs = []
         cell.outputs = coalesce_streams(cell.outputs)
         for output in cell.outputs:

@@ -23,8 +23,10 @@ from ..figures import Figure, figures
 from ..results import RESULT_MARKS, Result, load_results
 from .tables import markdown_table
 
-#: The columns :func:`claims_table` can show: ``claim`` is the id with its source, ``cause``
-#: the note under another heading.
+#: The columns :func:`claims_table` can show: ``claim`` is the quantity over the id (in the
+#: book, a link to the cell that checks it) and its source; ``status`` is its mark (with
+#: ``data-status`` and ``data-evidence`` for the report's filters); ``note`` folds the note away
+#: until it is opened, ``cause`` shows it in full.
 TABLE_COLUMNS = ("id", "source", "claim", "quantity", "thesis", "ours", "status", "evidence",
                  "note", "cause")
 
@@ -38,20 +40,27 @@ def _value(claim: Claim, value: Any) -> str:
     return shown + ("" if claim.unit in ("-", "") else f" {claim.unit}")
 
 
+def _folded(note: str) -> str:
+    return f"<details><summary>note</summary>{note}</details>" if note.strip() else ""
+
+
 def claims_table(claims: list[Claim],
-                 columns: tuple[str, ...] = ("id", "source", "quantity", "thesis", "ours",
-                                             "status", "note")) -> str:
-    """The claims as a Markdown table of ``columns`` (from :data:`TABLE_COLUMNS`).  Values
+                 columns: tuple[str, ...] = ("status", "claim", "thesis", "ours", "evidence",
+                                             "note")) -> str:
+    """The claims as a MyST Markdown table of ``columns`` (from :data:`TABLE_COLUMNS`).  Values
     carry their unit; formulas are shown as code."""
     unknown = set(columns) - set(TABLE_COLUMNS)
     if unknown:
         raise ValueError(f"unknown column(s) {sorted(unknown)}; choose from {list(TABLE_COLUMNS)}")
     rows = []
     for c in claims:
-        cells = {"id": f"`{c.id}`", "source": c.source, "claim": f"`{c.id}` ({c.source})",
+        cells = {"id": f"`{c.id}`", "source": c.source,
+                 "claim": f"{c.quantity}<br>{{claim}}`{c.id}` · {c.source}",
                  "quantity": c.quantity, "thesis": _value(c, c.thesis), "ours": _value(c, c.ours),
-                 "status": f"{MARKS.get(c.status, '?')} {c.status}", "evidence": c.evidence,
-                 "note": c.note, "cause": c.note}
+                 "status": (f'<span class="mbot-status" data-status="{c.status}" '
+                            f'data-evidence="{c.evidence}" title="{c.status}">'
+                            f'{MARKS.get(c.status, "?")}</span>'),
+                 "evidence": c.evidence, "note": _folded(c.note), "cause": c.note}
         rows.append([cells[k] for k in columns])
     return markdown_table(columns, rows)
 

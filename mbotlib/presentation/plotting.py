@@ -1,12 +1,14 @@
 """Notebook set-up and the book's plotting conventions.
 
-Every figure carries the thesis figure number in its title and units on every axis.
+Every figure has units on every axis; its thesis number is in its caption (the notebook
+cell's ``mystnb.figure`` metadata), not in the image.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Iterable
+from fractions import Fraction
 
 import control as ct
 import matplotlib as mpl
@@ -42,20 +44,43 @@ def setup_notebook() -> None:
     })
 
 
+def equation_label(number: int) -> str:
+    """The book's label of the thesis's equation ``number``: ``{eq}`eq-87``` links to it."""
+    return f"eq-{number}"
+
+
+def pi_multiple(angle: float) -> str:
+    """An angle in radians as the thesis prints it, a fraction of π: ``0``, ``π/2``, ``−π/2``."""
+    ratio = Fraction(angle / np.pi).limit_denominator(12)
+    if ratio == 0:
+        return "0"
+    sign = "−" if ratio < 0 else ""
+    numerator = "" if abs(ratio.numerator) == 1 else str(abs(ratio.numerator))
+    denominator = "" if ratio.denominator == 1 else f"/{ratio.denominator}"
+    return f"{sign}{numerator}π{denominator}"
+
+
+def table_label(name: str) -> str:
+    """The book's label of a thesis table of ``data/``: ``"table_a_1"`` -> ``tab-a-1``
+    (``{numref}`tab-a-1``` links to it)."""
+    return "tab-" + name.removeprefix("table_").replace("_", "-")
+
+
 def printed_equations(numbers: Iterable[int]) -> Markdown:
-    """The thesis's equations ``numbers`` as printed, each numbered as in the thesis
-    (``\\tag{n}``), for display in a notebook (``data/equations.yaml``)."""
+    """The thesis's equations ``numbers`` as printed (``data/equations.yaml``), for display in
+    a notebook, each labelled ``eq-<n>``: the book numbers it ``(n)``, as the thesis does."""
     equations = load_equations()
-    # An amsmath block, not $$...$$: MyST wraps multi-line $$ math in "split", where \\tag fails.
-    blocks = [f"\\begin{{equation*}}\n{equations[n].latex} \\tag{{{n}}}\n\\end{{equation*}}"
+    blocks = [f"```{{math}}\n:label: {equation_label(n)}\n{equations[n].latex}\n```"
               for n in numbers]
     return Markdown("\n\n".join(blocks))
 
 
-def thesis_table(name: str, *, transpose: bool = False) -> Markdown:
-    """A thesis table from ``data/`` as printed, under its thesis number and caption
-    ("Table A.1: Measurements for Armature Resistance ..."), with its source.  ``transpose``
-    lays the rows out as columns, as the thesis prints Tables A.1 and A.2."""
+def thesis_table(name: str, *, transpose: bool = False, continued: bool = False) -> Markdown:
+    """A thesis table from ``data/`` as printed, numbered and captioned as in the thesis
+    ("Table A.1: Measurements for Armature Resistance ..."; label ``tab-a-1``), with its
+    source.  ``transpose`` lays the rows out as columns, as the thesis prints Tables A.1 and
+    A.2.  ``continued``: a further part of a thesis table shown in parts (Table 6.1), which does
+    not take its number again."""
     table = load_table(name)
     number = table.source.split(",")[0]
     columns = table.columns
@@ -71,14 +96,11 @@ def thesis_table(name: str, *, transpose: bool = False) -> Markdown:
         header = ["", *[str(i + 1) for i in range(len(rows))]]
     else:
         body, header = rows, list(columns)
-    return Markdown("\n".join([f"**{number}: {table.caption}**", "", markdown_table(header, body),
-                               "", f"*Source: {table.source}; file "
-                               f"`data/tables/{table.path.name}`.*"]))
-
-
-def thesis_title(figure: str, caption: str) -> str:
-    """The title of a regenerated figure: ``"Figure 2.3: Plot of gravity loading torques"``."""
-    return f"{figure}: {caption}"
+    # A MyST table: the book numbers it as the thesis does, and {numref} links to it.
+    title = f"{number} (continued): {table.caption}" if continued else f"{number}: {table.caption}"
+    return Markdown("\n".join([f"```{{table}} {title}", f":name: {table_label(name)}", "",
+                               markdown_table(header, body), "```", "",
+                               f"*Source: {table.source}; file `data/tables/{table.path.name}`.*"]))
 
 
 def draw_frame(ax, transform: np.ndarray, label: str, *, length: float = 10.0,  # noqa: ANN001
@@ -134,7 +156,7 @@ def shade_s_plane_constraints(ax, *, decay_rate: float | None = None,
 
 
 def root_locus(sys: ct.TransferFunction, requirements: LoopRequirements, gain: float,
-               xlim: tuple[float, float], ylim: tuple[float, float], title: str) -> Axes:
+               xlim: tuple[float, float], ylim: tuple[float, float]) -> Axes:
     """The root locus of ``sys`` under proportional feedback (Figs 4.8, 4.9, 4.13) with the
     region that violates the §4.1 ``requirements`` shaded and the closed-loop poles at
     ``gain`` marked; axes in 1/s."""
@@ -146,14 +168,14 @@ def root_locus(sys: ct.TransferFunction, requirements: LoopRequirements, gain: f
     closed = ct.feedback(gain * sys).poles()
     ax.plot(closed.real, closed.imag, "s", color=COLORS["ours"],
             label=f"closed loop, K = {gain:g}")
-    ax.set(xlabel="real axis [1/s]", ylabel="imaginary axis [1/s]", title=title)
+    ax.set(xlabel="real axis [1/s]", ylabel="imaginary axis [1/s]")
     handles = dict(zip(*ax.get_legend_handles_labels()[::-1], strict=True))
     ax.legend(handles.values(), handles.keys(), loc="upper left")
     return ax
 
 
 def surface_pair(x_deg: np.ndarray, y_deg: np.ndarray,
-                 surfaces: dict[str, np.ndarray], axis_labels: tuple[str, str], title: str,
+                 surfaces: dict[str, np.ndarray], axis_labels: tuple[str, str],
                  cmap: str = "viridis") -> None:
     """Two surfaces side by side over the same joint grid (the loading plots of Figs 2.3–2.5):
     ``surfaces`` maps each z-axis label (with its unit) to its values on ``(x_deg, y_deg)``."""
@@ -162,4 +184,3 @@ def surface_pair(x_deg: np.ndarray, y_deg: np.ndarray,
         ax = fig.add_subplot(1, len(surfaces), k + 1, projection="3d")
         ax.plot_surface(x_deg, y_deg, values, cmap=cmap, linewidth=0)
         ax.set(xlabel=axis_labels[0], ylabel=axis_labels[1], zlabel=label)
-    fig.suptitle(title)
