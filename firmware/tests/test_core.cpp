@@ -253,10 +253,16 @@ TEST(immediate_stop_resume_and_reset) {
   // ... and the stop byte in the middle of a command acts at once and leaves the command intact
   CHECK_STR(bench.send("G4 a1 !b5;"), "error:12 stopped\r\n");
   const double moved[6] = {11.25, 5.625, 5.625, 11.25, 11.25, 11.25};
-  bench.ticks(8, moved, dac);
+  // the next tick brakes every drive (velocity references 0, before the joints run) ...
+  bench.ticks(1, moved, dac);
+  for (int j = 0; j < 6; ++j) CHECK_EQ(bench.state.joint[j].step.velocity_reference, 0);
+  CHECK_EQ(bench.state.joint[0].step.target, reference);
+  // ... and within an outer period each joint holds where it is measured
+  bench.ticks(7, moved, dac);
   std::string status = status_of(bench);
   CHECK(status.find("<stop|") == 0);
-  CHECK_EQ(bench.state.joint[0].step.target, reference);  // the references stop where they are
+  CHECK_EQ(bench.state.joint[0].step.target, mdeg_to_sub_counts(11250) * 256);
+  CHECK_EQ(bench.state.joint[1].step.target, mdeg_to_sub_counts(5625) * 256);
   CHECK(status.find("|queue:0>") != std::string::npos);
   CHECK_EQ(flags_of(status) & (kFlagStopped | kFlagCalibrationDefault), 17);
   CHECK_STR(bench.send("~G4 a1 b5;"), "ok\r\n");
@@ -684,8 +690,8 @@ TEST(a_profiled_move_never_passes_its_target_and_stays_inside_the_limits) {
   CHECK(status_of(bench).find("tgt:90.000,45.000,10.000,0.100,45.000,0.000|") != std::string::npos);
   const int32_t aimed[6] = {mdeg_to_sub_counts(90000) - kLimitInsetSub, mdeg_to_sub_counts(45000) - kLimitInsetSub,
                             mdeg_to_sub_counts(10000), mdeg_to_sub_counts(100), mdeg_to_sub_counts(45000), 0};
-  // (joints 1-2 run toward their upper limits: 0.3 deg inside; joint 4 moves away from its lower
-  // one, joint 6 stays where it is)
+  // (joints 1-2 run toward their upper limits: kLimitInsetSub inside, 0.3 deg on the thesis build;
+  // joint 4 moves away from its lower one, joint 6 stays where it is)
   int32_t previous[6] = {0, 0, 0, 0, 0, 0}, speed[6] = {0, 0, 0, 0, 0, 0};
   double top_speed = 0, top_accel = 0;
   for (int k = 0; k < 1000; ++k) {

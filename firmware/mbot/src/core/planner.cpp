@@ -3,6 +3,7 @@
 #include <math.h>
 
 #include "critical.h"
+#include "stepper.h"
 
 namespace mbot {
 namespace planner {
@@ -74,6 +75,7 @@ Error move(State& s, const int32_t* targets_mdeg, uint8_t first, uint8_t count, 
     // other joints stop there too) and adds to a step move in progress (the other joints keep
     // their targets).  (Short: it delays the tick's entry, which the spin absorbs.)
     CriticalSection guard;
+    stepper::complete_hold(s);
     const Error refused = motion_refused(s);
     if (refused != Error::None) return refused;
     before = s.epoch;
@@ -170,6 +172,7 @@ Error queue_segment(State& s, const int32_t* end_mdeg, int32_t duration_millis, 
   uint8_t epoch;
   {
     CriticalSection guard;
+    stepper::complete_hold(s);
     const Error refused = motion_refused(s);
     if (refused != Error::None) return refused;
     if (static_cast<uint8_t>(s.head - s.tail) >= kSegmentQueueLength) return Error::QueueFull;

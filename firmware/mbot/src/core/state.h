@@ -29,6 +29,9 @@ enum class Mode : uint8_t { Init, Idle, Run, Stop, Fault };
 // SensorStatus), or the joint beyond its hard limit margin.
 enum class JointFault : uint8_t { None = 0, Parity = 1, ErrorFlag = 2, NoResponse = 3, Limit = 4 };
 
+// State::stop_request: the stop byte arrived (the lower bits: the holds still to take).
+constexpr uint8_t kStopBrake = 0x80;
+
 // Bits of State::flags and Status::flags.
 enum : uint8_t {
   kFlagStopped = 1,             // the immediate stop is latched
@@ -47,11 +50,17 @@ enum : uint8_t {
 constexpr int32_t kHardLimitMarginSub = 2913;
 
 // Planned motion toward a limit ends kLimitInsetSub inside it when its target is closer to it
-// than that (0.3 deg): the joint loops of §4.2 stop within about 0.3 deg of a profiled target under the
-// drives' friction (0.2 deg beyond it on joints 5-6, whose outer loop runs last),
-// and the plant angle stays within 0.1 deg of the limit.  The status reports the target as
-// commanded.
+// than that.  The thesis's loops of §4.2 stop within about 0.3 deg of a profiled target under
+// the drives' friction (0.2 deg beyond it on joints 5-6, whose outer loop runs last): 0.3 deg,
+// so that the plant angle stays within 0.1 deg of the limit.  The redesign (Chapter 8) rests
+// within one sensor count of its target without overshoot, so every target inside the limits
+// is reached as commanded (no inset; tests/test_firmware_safety.py and test_redesign_fil.py).
+// The status reports the target as commanded.
+#if defined(MBOT_CONTROLLER_THESIS)
 constexpr int32_t kLimitInsetSub = 3495;
+#else
+constexpr int32_t kLimitInsetSub = 0;
+#endif
 
 // One streamed segment: all six joints move to `end` over `ticks` outer periods, each joint's
 // reference stepping by step (Q8 sub-counts per outer period), which grows by accel (Q8) each
@@ -104,7 +113,10 @@ struct State {
   volatile uint8_t tick_count = 0;  // for consistent snapshots without disabling the tick
   // Written by the receive interrupt.
   volatile uint8_t stop_latched = 0;
-  volatile uint8_t freeze_request = 0;
+  // The immediate stop: kStopBrake from the receive interrupt; then bit j while joint j still
+  // holds the reference it had (the tick at its outer phase, or the main loop in a critical
+  // section before it plans, sets it to the measured position: stepper::hold_step).
+  volatile uint8_t stop_request = 0;
   volatile uint8_t reset_request = 0;
   volatile uint8_t input_overflow = 0;
   volatile uint8_t tick_overrun = 0;

@@ -12,6 +12,46 @@ void discard_stream(State& s) {
   s.epoch = static_cast<uint8_t>(s.epoch + 1);
 }
 
+namespace {
+// Hold the joint where it is measured.  A joint read beyond the hard margin keeps its
+// reference (planned inside the limits) instead, so that no reference is ever outside the
+// margin; its limit check latches the fault within the outer period (16-bit test on the raw
+// counts, as check_limit's).
+void hold_measured(Joint& joint) {
+  const uint16_t inside =
+      static_cast<uint16_t>(joint.step.estimator.previous_ - joint.limit_low_counts) & (kSensorCounts - 1);
+  if (inside <= joint.limit_span_counts) joint.step.target = joint.step.position() * 256;
+}
+}  // namespace
+
+void stop_step(State& s) {
+  if (s.stop_request & kStopBrake) {
+    for (Joint& joint : s.joint) {
+      joint.step.velocity_reference = 0;
+      joint.step.feedforward = 0;
+    }
+    s.tail = s.head;
+    s.running = s.finishing = s.accel_pending = false;
+    s.epoch = static_cast<uint8_t>(s.epoch + 1);
+    s.stop_request = (1u << kJoints) - 1;
+    s.outer = 0;
+    return;
+  }
+  const uint8_t now = s.stop_request & s.outer;
+  s.stop_request = static_cast<uint8_t>(s.stop_request & ~now);
+  s.outer = static_cast<uint8_t>(s.outer & ~now);
+  for (uint8_t j = 2 * s.phase; j < 2 * s.phase + 2 && j < kJoints; ++j) {  // (kOuterMasks)
+    if (now & (1u << j)) hold_measured(s.joint[j]);
+  }
+}
+
+void complete_hold(State& s) {
+  for (uint8_t j = 0; j < kJoints; ++j) {
+    if (s.stop_request & (1u << j)) hold_measured(s.joint[j]);
+  }
+  s.stop_request &= kStopBrake;
+}
+
 void set_limit_window(Joint& joint) {
   // position(counts) in [lower - margin, upper + margin] <=> counts - low in [0, span] modulo
   // one turn, with low = ceil((lower - margin + offset) / 256) and the top likewise floored.
@@ -38,7 +78,7 @@ void acquire(State& s) {
   }
   discard_stream(s);
   s.phase = 0;
-  s.freeze_request = 0;
+  s.stop_request = 0;
   s.initialized = true;
 }
 
@@ -68,6 +108,8 @@ void run_rare_joints(State& s, const uint16_t frames[kJoints]) {
 
 uint8_t tick(State& s, const uint16_t frames[kJoints], uint16_t dac[kJoints]) {
   begin_tick(s);
+  s.bad = 0;
+  s.saturated = false;
   for (uint8_t j = 0, bit = 1; j < kJoints; ++j, bit <<= 1) dac[j] = tick_joint(s, j, bit, frames[j]);
   return end_tick(s);
 }
