@@ -56,7 +56,7 @@ import numpy as np
 import yaml
 
 from . import report
-from .data import DataError, data_dir
+from .data import DataError, data_dir, read_yaml_list
 from .report import brief
 
 STATUSES = ("reproduced", "deviates", "not-reproducible")
@@ -248,12 +248,7 @@ def _parse(entry: dict[str, Any], chapter: str, file: Path) -> Claim:
 
 def read_ledger_file(path: Path) -> tuple[dict[str, Any], list[Claim]]:
     """Read one ledger file; returns its header and its claims."""
-    try:
-        raw = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
-    except yaml.YAMLError as error:
-        raise DataError(f"{path}: not valid YAML: {error}") from None
-    if not isinstance(raw, dict) or not isinstance(raw.get("claims"), list):
-        raise DataError(f"{path}: expected a mapping with 'chapter', 'title' and a 'claims' list")
+    raw = read_yaml_list(path, "claims", "a mapping with 'chapter', 'title' and a 'claims' list")
     for key in ("chapter", "title"):
         if key not in raw:
             raise DataError(f"{path}: missing {key!r}")

@@ -292,6 +292,21 @@ class Scalar:
         return " × ".join(f"{v:g}" for v in values)
 
 
+def read_yaml_list(path: Path, key: str, expected: str) -> dict[str, Any]:
+    """Read a YAML file that must be a mapping holding a list under ``key``.
+
+    A file that is not valid YAML, or not of that shape, raises DataError naming the file and
+    what was ``expected``.
+    """
+    try:
+        raw = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    except yaml.YAMLError as error:
+        raise DataError(f"{path}: not valid YAML: {error}") from None
+    if not isinstance(raw, dict) or not isinstance(raw.get(key), list):
+        raise DataError(f"{path}: expected {expected}")
+    return raw
+
+
 def read_scalars(path: Path) -> dict[str, Scalar]:
     """Read and validate one YAML file of scalars."""
     path = Path(path)

@@ -13,9 +13,7 @@ from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
 
-import yaml
-
-from .data import DataError, data_dir
+from .data import DataError, data_dir, read_yaml_list
 
 FIGURES_FILE = "figures.yaml"  # in mbotlib.data.data_dir()
 #: What the book does with a figure.
@@ -44,12 +42,7 @@ class Figure:
 def load_figures(path: Path | None = None) -> list[Figure]:
     """The figures in the order of the List of Figures; a malformed entry raises DataError."""
     path = Path(path or data_dir() / FIGURES_FILE)
-    try:
-        raw = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except yaml.YAMLError as error:
-        raise DataError(f"{path}: not valid YAML: {error}") from None
-    if not isinstance(raw, dict) or not isinstance(raw.get("figures"), list):
-        raise DataError(f"{path}: expected a mapping with a 'figures' list")
+    raw = read_yaml_list(path, "figures", "a mapping with a 'figures' list")
     out, seen = [], set()
     for entry in raw["figures"]:
         where = f"{path}, figure {entry.get('number', '?') if isinstance(entry, dict) else entry!r}"

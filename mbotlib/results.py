@@ -18,7 +18,7 @@ from typing import Any
 import yaml
 
 from .claims import Claim, _as_plain, _LedgerDumper, _parse, _verify, brief
-from .data import DataError, data_dir
+from .data import DataError, data_dir, read_yaml_list
 
 RESULTS_FILE = "results.yaml"  # in mbotlib.data.data_dir()
 #: A result's status, and the ledger status whose logic it follows.
@@ -57,12 +57,7 @@ def _result_entry(entry: dict[str, Any], path: Path) -> dict[str, Any]:
 def load_results(path: Path | None = None) -> dict[str, Result]:
     """Every result of ``data/results.yaml``, by id."""
     path = Path(path or data_dir() / RESULTS_FILE)
-    try:
-        raw = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
-    except yaml.YAMLError as error:
-        raise DataError(f"{path}: not valid YAML: {error}") from None
-    if not isinstance(raw, dict) or not isinstance(raw.get("results"), list):
-        raise DataError(f"{path}: expected a mapping with a 'results' list")
+    raw = read_yaml_list(path, "results", "a mapping with a 'results' list")
     out: dict[str, Result] = {}
     for entry in raw["results"]:
         claim = _parse(_result_entry(entry, Path(path)), "results", Path(path))
