@@ -189,9 +189,10 @@ def _same(label: Any, thesis: Any) -> bool:
         return False
 
 
-def _as_plain(value: Any, kind: str, regression: dict[str, float] | None = None) -> Any:
+def _as_plain(value: Any, kind: str, regression: dict[str, float] | None = None,
+              tolerance: dict[str, float] | None = None) -> Any:
     """A value as stored in YAML: str for expressions, floats to 12 digits; below the
-    ``regression``'s ``abs`` 0, so residual noise (alignment, SIMD, threads) records the same."""
+    regression's and the tolerance's ``abs`` 0, so residual noise records the same."""
     if value is None:
         return None
     if kind == "expression":
@@ -199,12 +200,15 @@ def _as_plain(value: Any, kind: str, regression: dict[str, float] | None = None)
     array = np.asarray(value, dtype=float)
     if not np.all(np.isfinite(array)):
         raise ClaimError(f"value {value!r} is not finite")
-    array = np.where(np.abs(array) < (regression or {}).get("abs", 0.0), 0.0, array)
+    floor = min((regression or {}).get("abs", 0.0), (tolerance or {}).get("abs", np.inf))
+    array = np.where(np.abs(array) < floor, 0.0, array)
     rounded = np.vectorize(lambda v: float(f"{v:.12g}"))(array) if array.size else array
     return float(rounded) if array.ndim == 0 else rounded.tolist()
 
 
 def _parse(entry: dict[str, Any], chapter: str, file: Path) -> Claim:
+    if not isinstance(entry, dict):
+        raise DataError(f"{file}: each claim is a mapping, not {entry!r}")
     where = f"{file}, claim {entry.get('id', '?')!r}"
     missing = [f for f in REQUIRED if f not in entry]
     if missing:
@@ -310,8 +314,8 @@ def _verify(claim: Claim, value: Any, record: Any) -> Claim:
             raise ClaimError(f"{claim_id}: no value given, but the claim is {claim.status!r}")
     elif claim.ours is None:
         raise ClaimError(f"{claim_id}: no committed 'ours'; run `make ledger` to record it")
-    elif not _close(claim.kind, plain := _as_plain(value, claim.kind, claim.regression),
-                    claim.ours, claim.regression):
+    elif not _close(claim.kind, plain := _as_plain(value, claim.kind, claim.regression,
+                                                   claim.tolerance), claim.ours, claim.regression):
         raise ClaimError(f"{claim_id}: our value {brief(plain)} no longer "
                          f"matches the committed ours={brief(claim.ours)} "
                          f"(bound {claim.regression}); re-record with `make ledger` if the change "
@@ -325,7 +329,7 @@ def _verify(claim: Claim, value: Any, record: Any) -> Claim:
 def _record(claim: Claim, value: Any) -> Claim:
     """Write ``value`` as the claim's ``ours`` in its ledger file, and derive the status."""
     assert claim.file is not None
-    plain = _as_plain(value, claim.kind, claim.regression)
+    plain = _as_plain(value, claim.kind, claim.regression, claim.tolerance)
     with open(claim.file, "r+", encoding="utf-8") as handle:
         fcntl.flock(handle, fcntl.LOCK_EX)
         raw = yaml.safe_load(handle.read())

@@ -8,6 +8,7 @@ import pytest
 
 from mbotlib import claims
 from mbotlib.claims import ClaimError
+from mbotlib.data import DataError
 from mbotlib.presentation import ledger_tables
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -319,3 +320,17 @@ def test_markdown_table_links_each_claim_and_folds_its_note(ledger_dir):
     assert table[0] == "| status | claim | thesis | ours | evidence | note |"
     assert "{claim}`t.good`" in table[2] and 'data-status="reproduced"' in table[2]
 
+
+
+def test_a_claim_that_is_not_a_mapping_is_a_data_error(tmp_path):
+    path = tmp_path / "bad.yaml"
+    path.write_text("chapter: ch9\ntitle: t\nclaims:\n  - just a string\n", encoding="utf-8")
+    with pytest.raises(DataError, match="each claim is a mapping"):
+        claims.read_ledger_file(path)
+
+
+def test_a_residual_above_its_tolerance_is_not_recorded_as_zero():
+    """Only noise below both the regression and the tolerance bound is recorded as 0."""
+    value = claims._as_plain(5e-11, "scalar", {"abs": 1e-10}, {"abs": 1e-12})
+    assert value == 5e-11
+    assert claims._as_plain(5e-13, "scalar", {"abs": 1e-10}, {"abs": 1e-12}) == 0.0

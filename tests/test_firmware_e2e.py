@@ -193,6 +193,9 @@ def test_garbage_stream(bot, rng):
     """Random bytes, overlong lines, missing ';', NUL bytes, huge numbers, unknown codes: one
     reply per command, never a crash or a hang, never a target outside the limits."""
     lower, upper = bot.limits()
+    # A reset holds each joint where it is measured, which may be a count outside a limit the
+    # previous test moved it to; only a commanded target has to lie inside the limits.
+    held = bot.status().targets
     specials = [b"\x00\x00G1;", b"G1 a99999999999 b0 c0;", b"G3 a1 b2 c3 d4 e5 f6 g7 h8;",
                 b"G999;", b"G" + b"9" * 300 + b";", b"?x;", b"G4 a1 b-0.0001;", b"\xff\xfe;"]
     realtime = set(b"!~\x18;\r\n")
@@ -207,8 +210,9 @@ def test_garbage_stream(bot, rng):
     for piece in pieces:
         reply = protocol.parse_reply(bot.send(piece.decode("latin-1")))
         if reply.ok:
-            status = bot.status()
-            assert np.all(status.targets >= lower) and np.all(status.targets <= upper)
+            targets = bot.status().targets
+            inside = (targets >= lower) & (targets <= upper)
+            assert np.all(inside | (targets == held)), (piece, targets)
     # and raw random bytes, real-time bytes included, then a reset and a clean command
     bot.write_bytes(bytes(rng.integers(0, 256, 2000, dtype=np.uint8)))
     bot.reset()

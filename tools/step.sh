@@ -2,7 +2,7 @@
 # One step of `make test`: print which step runs, run it and time it; on a failure, name the
 # step and the one command that reruns it.
 #
-#   tools/step.sh NUMBER NAME RERUN COMMAND...     e.g. tools/step.sh 4/8 "unit tests" "make unit" make unit
+#   tools/step.sh NUMBER NAME RERUN COMMAND...     e.g. tools/step.sh 5/10 "unit tests" ".venv/bin/python -m pytest -n 2 tests" .venv/bin/python -m pytest -n 2 tests
 set -uo pipefail
 number=$1 name=$2 rerun=$3
 shift 3
