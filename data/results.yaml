@@ -107,11 +107,11 @@ results:
   evidence: companion
 - id: r8.tick.worst
   source: Chapter 8, firmware in the loop
-  quantity: worst control tick under continuous serial traffic (redesign build)
+  quantity: worst control tick under randomised hostile serial traffic, six seeds (redesign build)
   unit: us
   kind: upper-bound
   target: 200
-  ours: 197.5
+  ours: 199.12
   tolerance:
     abs: 0
   regression:
