@@ -114,6 +114,7 @@ class Design:
     position_gain: float   # K_p [1/s]
     filter: control.VelocityFilter
     error_in_counts: bool = False  # the position error rounded to whole sensor counts
+    friction_voltage: float = 0.0  # V_f [V]: the feed-forward V_f sign(ω_ref) (PI loop only)
 
     def cascade(self) -> control.Cascade:
         inner, outer = sample_periods()
@@ -228,16 +229,27 @@ def count_kick(design: Design) -> float:
     return design.gain * count / period * design.filter.low_pass / design.filter.average
 
 
-def design(position_gain: float = 100.0, gain: float = 11.0, average: int = 2) -> Design:
+def sliding_friction_voltage(params: DriveParameters | None = None) -> float:
+    """The armature voltage that holds the drive's Coulomb friction at rest speed,
+    ``τ_T,dry R_a / k_m`` [V] (Appendix A.5, Table 5.1)."""
+    p = identified_parameters() if params is None else params
+    return p.tau_T_dry * p.R_a / p.k_m
+
+
+def design(position_gain: float = 100.0, gain: float = 11.0, average: int = 2,
+           friction_fraction: float = 1.0) -> Design:
     """The redesigned cascade: ``D_1`` a PI controller whose zero is the mechanical pole of the
     drive at its mean joint-2 inertia (``z_0 = exp(-T_sv / τ_m)``), gain ``K``; the estimate the
     mean of the last ``average`` first differences, no low-pass; ``D_2 = K_p`` on the error in
-    whole counts.  The defaults are the values the Chapter 8 notebook shows meet §4.1.1 over
-    every joint's inertia range."""
+    whole counts; and the feed-forward ``V_f sign(ω_ref)`` of ``friction_fraction`` of the
+    drive's sliding friction (:func:`sliding_friction_voltage`), so that the integrator need
+    not build it up on every reversal or hold it when the joint must stop.  The defaults are the
+    values the Chapter 8 notebook shows meet §4.1.1 over every joint's inertia range."""
     inner, _ = sample_periods()
     tau = drive_for(mean_joint_inertia(2)).without_inductance().tau_m()
     return Design("redesign", gain, math.exp(-inner / tau), 1.0, position_gain,
-                  control.VelocityFilter(1.0, average), error_in_counts=True)
+                  control.VelocityFilter(1.0, average), error_in_counts=True,
+                  friction_voltage=friction_fraction * sliding_friction_voltage())
 
 
 # --- fixed point ------------------------------------------------------------------------
@@ -253,6 +265,7 @@ class FixedPoint:
     outer_gain_q16: int           # K_p T_sv 8 in Q16
     low_pass_shift: int           # the estimate's y += (x - y) / 2^shift
     average_shift: int            # the mean of 2^shift samples
+    friction_q11: int = 0         # V_f in Q11 DAC codes
 
     def realized(self) -> tuple[float, float, float, float]:
         """``(K, z_0, p_0, K_p)`` that the integers stand for."""
@@ -291,9 +304,12 @@ def fixed_point(design: Design) -> FixedPoint:
     values = FixedPoint(
         round(gain_q3 * 2**delta_shift), delta_shift,
         round((1 - design.zero) * 65536), round((1 - design.pole) * 2**23),
-        round(design.position_gain * inner * 8 * 65536), low_pass_shift, average_shift)
+        round(design.position_gain * inner * 8 * 65536), low_pass_shift, average_shift,
+        round(design.friction_voltage * DAC_MID_SCALE / _supply() * 2048))
     if not (0 < values.inner_gain_fixed < 2**16 and 0 <= values.zero_complement_q16 < 2**16
-            and 0 <= values.pole_complement_q23 < 2**16 and 0 < values.outer_gain_q16 < 2**16):
+            and 0 <= values.pole_complement_q23 < 2**16 and 0 < values.outer_gain_q16 < 2**16
+            and 0 <= values.friction_q11 < (DAC_MID_SCALE * 2048 - 128) // 8
+            and (values.friction_q11 == 0 or values.pole_complement_q23 == 0)):
         raise ValueError(f"the design {design.name} does not fit the firmware's formats: {values}")
     drive_limit = DAC_MID_SCALE * 2048 - 128  # Q11 codes (coefficients.h)
     if values.inner_gain_fixed * (32767 if delta_shift else 16383) < 2 * drive_limit:
@@ -323,7 +339,8 @@ def firmware_header(designs: tuple[Design, Design] | None = None) -> str:
                   f"#define MBOT_OUTER_GAIN_Q16 {fp.outer_gain_q16}",
                   f"#define MBOT_VELOCITY_LOW_PASS_SHIFT {fp.low_pass_shift}",
                   f"#define MBOT_VELOCITY_AVERAGE_SHIFT {fp.average_shift}",
-                  f"#define MBOT_POSITION_ERROR_IN_COUNTS {int(d.error_in_counts)}"]
+                  f"#define MBOT_POSITION_ERROR_IN_COUNTS {int(d.error_in_counts)}",
+                  f"#define MBOT_FRICTION_COMPENSATION_Q11 {fp.friction_q11}"]
     lines += ["#endif", ""]
     return "\n".join(lines)
 
@@ -341,7 +358,8 @@ def read_firmware_header(path: Path) -> dict[str, FixedPoint]:
             int(values["INNER_GAIN_FIXED"]), int(values["INNER_DELTA_SHIFT"]),
             int(values["INNER_ZERO_COMPLEMENT_Q16"]),
             int(values["INNER_POLE_COMPLEMENT_Q23"]), int(values["OUTER_GAIN_Q16"]),
-            int(values["VELOCITY_LOW_PASS_SHIFT"]), int(values["VELOCITY_AVERAGE_SHIFT"]))
+            int(values["VELOCITY_LOW_PASS_SHIFT"]), int(values["VELOCITY_AVERAGE_SHIFT"]),
+            int(values["FRICTION_COMPENSATION_Q11"]))
     if set(out) != {"thesis", "redesign"}:
         raise ValueError(f"{path}: expected the thesis and redesign blocks, got {sorted(out)}")
     return out

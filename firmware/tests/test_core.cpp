@@ -488,13 +488,44 @@ TEST(joint_step_is_the_estimate_then_102_then_101) {
     const uint16_t code = step.run(sensor_frame(counts), outer);
     const int16_t v = estimator.update(counts);
     static int16_t reference = 0;
-    if (outer) reference = position_control(step.target_sub_counts() - int32_t(counts) * 256);
+    if (outer) {
+      const int16_t previous = reference;
+      reference = position_control(step.target_sub_counts() - int32_t(counts) * 256);
+      lag.output_ += friction_step(previous, reference);  // (0 in the thesis's build)
+    }
     bool clamp = false;
     const uint16_t expected = drive_to_dac(lag.update(static_cast<int16_t>(reference - v), clamp));
     CHECK_EQ(code & 0x0fff, expected);
     CHECK_EQ((code & 0x8000) != 0, clamp);
   }
   CHECK_EQ(step.run(0xffff, true), kBadFrame);
+}
+
+TEST(friction_feedforward_follows_the_sign_of_the_velocity_reference) {
+  // The step of u[k-1] is F (sign(new) - sign(old)), so the integrator carries F sign(reference)
+  // on top of what it integrated; a braking stop's clear takes it out again.
+  JointStep step;
+  step.estimator.reset(1000);
+  step.target = (1000 * 256 + 10 * 256) * 256;  // 10 counts ahead: reference > 0
+  step.run(sensor_frame(1000), true);
+  CHECK(step.velocity_reference > 0);
+  LagCompensator without;
+  bool clamp = false;
+  without.update(step.velocity_reference, clamp);
+  CHECK_EQ(step.lag.output_ - without.output_, kFrictionCompensation);
+  step.target = (1000 * 256 - 10 * 256) * 256;  // behind: the sign flips, a step of -2F
+  const int32_t before = step.lag.output_;
+  const int16_t error_before = step.lag.error_;
+  step.run(sensor_frame(1000), true);
+  LagCompensator replay;
+  replay.error_ = error_before;
+  replay.output_ = before - 2 * kFrictionCompensation;
+  replay.update(step.velocity_reference, clamp);
+  CHECK_EQ(step.lag.output_, replay.output_);
+  const int32_t braking = step.lag.output_;
+  step.clear_velocity_reference();
+  CHECK_EQ(step.velocity_reference, 0);
+  CHECK_EQ(step.lag.output_, braking + kFrictionCompensation);
 }
 
 TEST(cascade_brings_a_first_order_drive_to_the_target) {

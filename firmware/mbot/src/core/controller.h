@@ -69,6 +69,16 @@ inline int16_t position_control(int32_t error) {
   return static_cast<int16_t>((multiply(int16_t((error + 4) >> 3), kOuterGainQ16) + 32768) >> 16);
 }
 
+// The Coulomb-friction feed-forward kFrictionCompensation sign(velocity reference) (the redesign;
+// 0 in the thesis's build), added to the drive command as a step of the velocity loop's stored
+// u[k-1] whenever the reference's sign changes (on outer-loop ticks only): with the PI
+// controller's integrator (p = 1) that is the same as adding it to every output, and the
+// clamp of the next update bounds it.  -> the step [Q11 DAC codes].
+inline int8_t sign(int16_t value) { return value > 0 ? 1 : (value < 0 ? -1 : 0); }
+inline int32_t friction_step(int16_t previous, int16_t reference) {
+  return kFrictionCompensation * (sign(reference) - sign(previous));
+}
+
 // A drive command as the code of the 12-bit DAC (mid-scale is 0 V).  |command| <= kDriveLimit
 // gives 0 .. 4096, and the DAC's top code is 4095 (+4.998 V).
 inline uint16_t drive_to_dac(int32_t command) {

@@ -31,6 +31,13 @@ struct JointStep {
   int32_t position() const { return position(estimator.previous_); }  // at the last good frame
   int32_t target_sub_counts() const { return (target + 128) >> 8; }   // rounded
 
+  // The velocity reference set to 0 outside the outer loop (a braking stop): the Coulomb
+  // feed-forward it carried leaves the integrator with it.
+  void clear_velocity_reference() {
+    lag.output_ += friction_step(velocity_reference, 0);
+    velocity_reference = 0;
+  }
+
   // -> the DAC code, with bit 15 set when the drive command is at the supply limit; or
   // kBadFrame, changing nothing, when the frame is not a valid reading.
   uint16_t run(uint16_t frame, bool outer) {
@@ -39,8 +46,10 @@ struct JointStep {
     velocity = estimator.update(counts);
     // The ranges of coefficients.h keep both sums within int16 (no saturation needed).
     if (outer) {
+      const int16_t previous = velocity_reference;
       velocity_reference =
           static_cast<int16_t>(position_control(target_sub_counts() - position(counts)) + feedforward);
+      lag.output_ += friction_step(previous, velocity_reference);
     }
     bool saturated = false;
     const int32_t command = lag.update(static_cast<int16_t>(velocity_reference - velocity), saturated);

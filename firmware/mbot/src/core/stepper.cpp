@@ -27,7 +27,7 @@ void hold_measured(Joint& joint) {
 void stop_step(State& s) {
   if (s.stop_request & kStopBrake) {
     for (Joint& joint : s.joint) {
-      joint.step.velocity_reference = 0;
+      joint.step.clear_velocity_reference();
       joint.step.feedforward = 0;
     }
     s.tail = s.head;

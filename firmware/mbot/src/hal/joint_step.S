@@ -57,6 +57,18 @@
 3:
 .endm
 
+; out := sign of the int16 hi:lo (1, 0 or -1 = 0xFF); out is r16..r31.
+.macro SIGN16 out, lo, hi
+  ldi   \out, 0
+  cp    \lo, r1
+  cpc   \hi, r1
+  breq  1f
+  ldi   \out, 1
+  sbrc  \hi, 7
+  ldi   \out, 0xFF
+1:
+.endm
+
   .text
 
 ; uint16_t mbot_joint_step(JointStep* step, uint16_t frame, uint8_t outer): one joint (C ABI).
@@ -291,8 +303,44 @@ joint_body:
   ldd   r19, Z+FEEDFORWARD+1
   add   r26, r18
   adc   r27, r19
+.if MBOT_FRICTION_COMPENSATION_Q11
+  ldd   r18, Z+VELOCITY_REFERENCE    ; the previous reference, for friction_step
+  ldd   r19, Z+VELOCITY_REFERENCE+1
+.endif
   std   Z+VELOCITY_REFERENCE, r26
   std   Z+VELOCITY_REFERENCE+1, r27
+.if MBOT_FRICTION_COMPENSATION_Q11
+  SIGN16 r24, r26, r27          ; u[k-1] += F (sign(reference) - sign(previous))
+  SIGN16 r25, r18, r19
+  sub   r24, r25                ; -2 .. 2
+  breq  15f
+  ldd   r20, Z+OUTPUT
+  ldd   r21, Z+OUTPUT+1
+  ldd   r22, Z+OUTPUT+2
+  ldd   r23, Z+OUTPUT+3
+16:
+  sbrc  r24, 7
+  rjmp  17f
+  subi  r20, lo8(-(MBOT_FRICTION_COMPENSATION_Q11))   ; + F
+  sbci  r21, hi8(-(MBOT_FRICTION_COMPENSATION_Q11))
+  sbci  r22, hlo8(-(MBOT_FRICTION_COMPENSATION_Q11))
+  sbci  r23, hhi8(-(MBOT_FRICTION_COMPENSATION_Q11))
+  dec   r24
+  rjmp  18f
+17:
+  subi  r20, lo8(MBOT_FRICTION_COMPENSATION_Q11)      ; - F
+  sbci  r21, hi8(MBOT_FRICTION_COMPENSATION_Q11)
+  sbci  r22, hlo8(MBOT_FRICTION_COMPENSATION_Q11)
+  sbci  r23, hhi8(MBOT_FRICTION_COMPENSATION_Q11)
+  inc   r24
+18:
+  brne  16b
+  std   Z+OUTPUT, r20
+  std   Z+OUTPUT+1, r21
+  std   Z+OUTPUT+2, r22
+  std   Z+OUTPUT+3, r23
+15:
+.endif
   ldd   r20, Z+VELOCITY         ; v again
   ldd   r21, Z+VELOCITY+1
 10:
@@ -405,6 +453,7 @@ joint_body:
   adc   r19, r21
   adc   r24, r22
   adc   r25, r23
+.if MBOT_INNER_POLE_COMPLEMENT_Q23   ; (p = 1, a PI controller: the term is 0)
   subi  r20, 0xC0               ; ... - ((u[k-1] + 64) x 2 >> 8) x (1 - p) in Q23, rounded >> 16
   sbci  r21, 0xFF
   sbci  r22, 0xFF
@@ -427,6 +476,7 @@ joint_body:
   sbc   r19, r29
   sbc   r24, r26
   sbc   r25, r26
+.endif
   clr   r22                     ; the saturation flag (bit 15 of the result)
   cpi   r18, 0x81               ; clamp u to +-kDriveLimit = +-0x3FFF80
   ldi   r26, 0xFF
