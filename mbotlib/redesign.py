@@ -229,27 +229,28 @@ def count_kick(design: Design) -> float:
     return design.gain * count / period * design.filter.low_pass / design.filter.average
 
 
-def sliding_friction_voltage(params: DriveParameters | None = None) -> float:
-    """The armature voltage that holds the drive's Coulomb friction at rest speed,
-    ``τ_T,dry R_a / k_m`` [V] (Appendix A.5, Table 5.1)."""
+def breakaway_voltage(params: DriveParameters | None = None) -> float:
+    """The armature voltage at which the resting drive starts to turn,
+    ``(τ_M,dry + τ_D,stic) R_a / k_m`` [V]: the 95 mA of Appendix A.7 through ``R_a``."""
     p = identified_parameters() if params is None else params
-    return p.tau_T_dry * p.R_a / p.k_m
+    return p.breakaway_torque * p.R_a / p.k_m
 
 
-def design(position_gain: float = 100.0, gain: float = 11.0, average: int = 2,
-           friction_fraction: float = 1.0) -> Design:
+def design(position_gain: float = 100.0, gain: float = 11.0, average: int = 2) -> Design:
     """The redesigned cascade: ``D_1`` a PI controller whose zero is the mechanical pole of the
     drive at its mean joint-2 inertia (``z_0 = exp(-T_sv / τ_m)``), gain ``K``; the estimate the
     mean of the last ``average`` first differences, no low-pass; ``D_2 = K_p`` on the error in
-    whole counts; and the feed-forward ``V_f sign(ω_ref)`` of ``friction_fraction`` of the
-    drive's sliding friction (:func:`sliding_friction_voltage`), so that the integrator need
-    not build it up on every reversal or hold it when the joint must stop.  The defaults are the
-    values the Chapter 8 notebook shows meet §4.1.1 over every joint's inertia range."""
+    whole counts; and the friction feed-forward ``V_f sign(ω_ref)`` with ``V_f`` the break-away
+    voltage (:func:`breakaway_voltage`) less ``K K_p q`` (``q`` one count): a joint stuck one
+    count off its target breaks away at once, instead of waiting for the integrator, and on
+    arrival the command drops by ``V_f``, so that the drive's friction stops it.  The defaults
+    are the values the Chapter 8 notebook shows meet §4.1.1 over every joint's inertia range."""
     inner, _ = sample_periods()
     tau = drive_for(mean_joint_inertia(2)).without_inductance().tau_m()
+    count = 2 * math.pi / 2**SENSOR_BITS
     return Design("redesign", gain, math.exp(-inner / tau), 1.0, position_gain,
                   control.VelocityFilter(1.0, average), error_in_counts=True,
-                  friction_voltage=friction_fraction * sliding_friction_voltage())
+                  friction_voltage=breakaway_voltage() - gain * position_gain * count)
 
 
 # --- fixed point ------------------------------------------------------------------------
@@ -308,7 +309,7 @@ def fixed_point(design: Design) -> FixedPoint:
         round(design.friction_voltage * DAC_MID_SCALE / _supply() * 2048))
     if not (0 < values.inner_gain_fixed < 2**16 and 0 <= values.zero_complement_q16 < 2**16
             and 0 <= values.pole_complement_q23 < 2**16 and 0 < values.outer_gain_q16 < 2**16
-            and 0 <= values.friction_q11 < (DAC_MID_SCALE * 2048 - 128) // 8
+            and 0 <= values.friction_q11 < (DAC_MID_SCALE * 2048 - 128) // 4
             and (values.friction_q11 == 0 or values.pole_complement_q23 == 0)):
         raise ValueError(f"the design {design.name} does not fit the firmware's formats: {values}")
     drive_limit = DAC_MID_SCALE * 2048 - 128  # Q11 codes (coefficients.h)

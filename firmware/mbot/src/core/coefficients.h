@@ -94,13 +94,13 @@ static_assert(kInnerGainFixed > 0 && kInnerGainFixed < 65536 && kInnerZeroComple
 constexpr int32_t kInnerDeltaLimitQ8 = kInnerDeltaShift == 0 ? 64 * 256 - 1 : (32767L << kInnerDeltaShift);
 static_assert(double(kInnerGainFixed) * (kInnerDeltaLimitQ8 >> kInnerDeltaShift) >= 2.0 * kDriveLimit,
               "the clamp of d must not change the output");
-// Coulomb friction feed-forward [Q11 codes] (controller.h friction_step): the redesign's is the
-// sliding friction of the drive (Appendix A.5) as a voltage; p = 1 is what makes its step of
-// u[k-1] an offset of every later output.
+// Friction feed-forward [Q11 codes] (controller.h friction_step): the redesign's is the drive's
+// break-away voltage (Appendix A.7) less what the position loop asks for at one count of error;
+// p = 1 is what makes its step of u[k-1] an offset of every later output.
 constexpr int32_t kFrictionCompensation = MBOT_FRICTION_COMPENSATION_Q11;
-static_assert(kFrictionCompensation >= 0 && kFrictionCompensation < kDriveLimit / 8 &&
+static_assert(kFrictionCompensation >= 0 && kFrictionCompensation < kDriveLimit / 4 &&
                   (kFrictionCompensation == 0 || kInnerPoleComplementQ23 == 0),
-              "a friction feed-forward below 0.625 V, with a PI velocity loop only");
+              "a friction feed-forward below 1.25 V, with a PI velocity loop only");
 //
 // Outer loop, Eq. (102) in velocity units: K_p rad/s per rad x T_sv per tick, applied to
 // (position error / 8) in Q16.  Errors beyond kPositionErrorLimit (11.25 deg) are clamped there

@@ -69,7 +69,7 @@ inline int16_t position_control(int32_t error) {
   return static_cast<int16_t>((multiply(int16_t((error + 4) >> 3), kOuterGainQ16) + 32768) >> 16);
 }
 
-// The Coulomb-friction feed-forward kFrictionCompensation sign(velocity reference) (the redesign;
+// The friction feed-forward kFrictionCompensation sign(velocity reference) (the redesign;
 // 0 in the thesis's build), added to the drive command as a step of the velocity loop's stored
 // u[k-1] whenever the reference's sign changes (on outer-loop ticks only): with the PI
 // controller's integrator (p = 1) that is the same as adding it to every output, and the
