@@ -491,7 +491,7 @@ TEST(joint_step_is_the_estimate_then_102_then_101) {
     if (outer) {
       const int16_t previous = reference;
       reference = position_control(step.target_sub_counts() - int32_t(counts) * 256);
-      lag.output_ += friction_step(previous, reference);  // (0 in the thesis's build)
+      lag.output_ += friction_step(sign(previous), sign(reference));  // (0 in the thesis's build)
     }
     bool clamp = false;
     const uint16_t expected = drive_to_dac(lag.update(static_cast<int16_t>(reference - v), clamp));
@@ -522,10 +522,16 @@ TEST(friction_feedforward_follows_the_sign_of_the_velocity_reference) {
   replay.output_ = before - 2 * kFrictionCompensation;
   replay.update(step.velocity_reference, clamp);
   CHECK_EQ(step.lag.output_, replay.output_);
-  const int32_t braking = step.lag.output_;
-  step.clear_velocity_reference();
+  // a braking stop zeroes the reference only: the next outer tick takes the share out
+  step.velocity_reference = 0;
+  step.target = step.position() * 256;
+  const int32_t held = step.lag.output_;
+  replay.error_ = step.lag.error_;
+  replay.output_ = held + kFrictionCompensation;
+  step.run(sensor_frame(1000), true);
   CHECK_EQ(step.velocity_reference, 0);
-  CHECK_EQ(step.lag.output_, braking + kFrictionCompensation);
+  replay.update(0, clamp);
+  CHECK_EQ(step.lag.output_, replay.output_);
 }
 
 TEST(cascade_brings_a_first_order_drive_to_the_target) {

@@ -73,10 +73,17 @@ inline int16_t position_control(int32_t error) {
 // 0 in the thesis's build), added to the drive command as a step of the velocity loop's stored
 // u[k-1] whenever the reference's sign changes (on outer-loop ticks only): with the PI
 // controller's integrator (p = 1) that is the same as adding it to every output, and the
-// clamp of the next update bounds it.  -> the step [Q11 DAC codes].
+// clamp of the next update bounds it.  The sign in the integrator is remembered (JointStep), so
+// that a braking stop, which zeroes the reference, needs no work of its own.
 inline int8_t sign(int16_t value) { return value > 0 ? 1 : (value < 0 ? -1 : 0); }
-inline int32_t friction_step(int16_t previous, int16_t reference) {
-  return kFrictionCompensation * (sign(reference) - sign(previous));
+// F (now - before) [Q11 DAC codes], by additions (no multiply)
+inline int32_t friction_step(int8_t before, int8_t now) {
+  int32_t step = 0;
+  if (now > 0) step += kFrictionCompensation;
+  if (now < 0) step -= kFrictionCompensation;
+  if (before > 0) step -= kFrictionCompensation;
+  if (before < 0) step += kFrictionCompensation;
+  return step;
 }
 
 // A drive command as the code of the 12-bit DAC (mid-scale is 0 V).  |command| <= kDriveLimit

@@ -23,6 +23,9 @@ struct JointStep {
   int32_t offset = 0;              // calibration [sub-counts]
   int32_t target = 0;              // the position reference [Q8 sub-counts: 1/256 of one]
   int16_t feedforward = 0;         // of the running streamed segment [units]
+#if MBOT_FRICTION_COMPENSATION_Q11
+  int8_t friction_sign = 0;        // the sign of the friction share in lag.output_ (controller.h)
+#endif
 
   // The measured joint angle [sub-counts] at `counts`: sensor angle minus the offset.
   int32_t position(uint16_t counts) const {
@@ -31,11 +34,11 @@ struct JointStep {
   int32_t position() const { return position(estimator.previous_); }  // at the last good frame
   int32_t target_sub_counts() const { return (target + 128) >> 8; }   // rounded
 
-  // The velocity reference set to 0 outside the outer loop (a braking stop): the Coulomb
-  // feed-forward it carried leaves the integrator with it.
-  void clear_velocity_reference() {
-    lag.output_ += friction_step(velocity_reference, 0);
-    velocity_reference = 0;
+  // The friction feed-forward's share is taken out of the integrator with it (a reset).
+  void clear_friction() {
+#if MBOT_FRICTION_COMPENSATION_Q11
+    friction_sign = 0;
+#endif
   }
 
   // -> the DAC code, with bit 15 set when the drive command is at the supply limit; or
@@ -46,10 +49,13 @@ struct JointStep {
     velocity = estimator.update(counts);
     // The ranges of coefficients.h keep both sums within int16 (no saturation needed).
     if (outer) {
-      const int16_t previous = velocity_reference;
       velocity_reference =
           static_cast<int16_t>(position_control(target_sub_counts() - position(counts)) + feedforward);
-      lag.output_ += friction_step(previous, velocity_reference);
+#if MBOT_FRICTION_COMPENSATION_Q11
+      const int8_t now = sign(velocity_reference);
+      lag.output_ += friction_step(friction_sign, now);
+      friction_sign = now;
+#endif
     }
     bool saturated = false;
     const int32_t command = lag.update(static_cast<int16_t>(velocity_reference - velocity), saturated);

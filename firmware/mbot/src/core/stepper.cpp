@@ -27,7 +27,7 @@ void hold_measured(Joint& joint) {
 void stop_step(State& s) {
   if (s.stop_request & kStopBrake) {
     for (Joint& joint : s.joint) {
-      joint.step.clear_velocity_reference();
+      joint.step.velocity_reference = 0;  // (the friction share leaves at the next outer tick)
       joint.step.feedforward = 0;
     }
     s.tail = s.head;
@@ -95,6 +95,7 @@ __attribute__((noinline)) uint16_t tick_joint_rarely(State& s, uint8_t j, uint16
   }
   joint.step.lag.reset();  // never drive on stale data: off until a reset
   joint.step.velocity = joint.step.velocity_reference = 0;
+  joint.step.clear_friction();
   return kDacMidScale;
 }
 

@@ -29,6 +29,7 @@
 #define OFFSET 26
 #define TARGET 30
 #define FEEDFORWARD 34
+#define FRICTION_SIGN 36
 
 ; p3:p2:p1:p0 := (signed ah:al) x (unsigned bh:bl), with p0 and p2 even (register pairs);
 ; r0 clobbered, r1 zero again at the end.
@@ -303,15 +304,12 @@ joint_body:
   ldd   r19, Z+FEEDFORWARD+1
   add   r26, r18
   adc   r27, r19
-.if MBOT_FRICTION_COMPENSATION_Q11
-  ldd   r18, Z+VELOCITY_REFERENCE    ; the previous reference, for friction_step
-  ldd   r19, Z+VELOCITY_REFERENCE+1
-.endif
   std   Z+VELOCITY_REFERENCE, r26
   std   Z+VELOCITY_REFERENCE+1, r27
 .if MBOT_FRICTION_COMPENSATION_Q11
-  SIGN16 r24, r26, r27          ; u[k-1] += F (sign(reference) - sign(previous))
-  SIGN16 r25, r18, r19
+  SIGN16 r24, r26, r27          ; u[k-1] += F (sign(reference) - the sign in it)
+  ldd   r25, Z+FRICTION_SIGN
+  std   Z+FRICTION_SIGN, r24
   sub   r24, r25                ; -2 .. 2
   breq  15f
   ldd   r20, Z+OUTPUT
