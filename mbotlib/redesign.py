@@ -34,7 +34,7 @@ from pathlib import Path
 
 import control as ct
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 from scipy.linalg import expm
 
 from . import control
@@ -251,6 +251,59 @@ def design(position_gain: float = 100.0, gain: float = 11.0, average: int = 2) -
     return Design("redesign", gain, math.exp(-inner / tau), 1.0, position_gain,
                   control.VelocityFilter(1.0, average), error_in_counts=True,
                   friction_voltage=breakaway_voltage() - gain * position_gain * count)
+
+
+# --- §4.1's step requirements on the quantized plant -------------------------------------
+
+#: Eq. (58), (63): the settling time ``t_s`` is the decay into 1 % of the step.
+SETTLING_FRACTION = 0.01
+#: ``ζ = 1`` (Eq. (62)), "no overshoot", as far as the 14-bit sensor resolves [counts]: the loop
+#: rests on the count nearest the target, which may itself lie up to one count past it.
+OVERSHOOT_LIMIT = 1.0
+
+
+def settling_band(step: ArrayLike) -> Array:
+    """The settling band of a step of ``step`` counts [counts]: :data:`SETTLING_FRACTION` of it,
+    or one sensor count where that is less (no band is narrower than the sensor resolves)."""
+    return np.maximum(SETTLING_FRACTION * np.abs(np.asarray(step, dtype=float)), 1.0)
+
+
+def overshoot_and_settling(time: ArrayLike, error: ArrayLike, step: ArrayLike,
+                           start: float = 0.0) -> tuple[Array, Array]:
+    """Per column of ``error`` (angle minus target [counts], at ``time`` [s]) after a step of
+    ``step`` counts: the overshoot past the target [counts] (0 if it never passes it), and the
+    settling time [s] into :func:`settling_band` counted from ``start`` (the step, or the end of
+    the profile that shaped it): 0 if the joint is inside then, nan if outside at the end."""
+    t = np.asarray(time, dtype=float)
+    e = np.asarray(error, dtype=float).reshape(t.size, -1)
+    s = np.broadcast_to(np.asarray(step, dtype=float), e.shape[1:])
+    overshoot = np.maximum(0.0, (e * np.sign(s)).max(axis=0))
+    after = t >= start
+    outside = np.abs(e[after]) > settling_band(s)
+    settling = np.array([np.nan if outside[-1, j] else
+                         t[after][np.nonzero(outside[:, j])[0][-1] + 1] - start
+                         if outside[:, j].any() else 0.0 for j in range(e.shape[1])])
+    return overshoot, settling
+
+
+def simulated_step(design: Design, drive: Drive, counts: int, start: float = 0.0,
+                   duration: float = 0.3) -> tuple[Array, Array]:
+    """A step of ``counts`` sensor counts from rest at ``start`` counts, the redesign's loop in
+    :func:`mbotlib.simulation.simulate_cascade`: the drive with its friction and stiction, the
+    14-bit angle, the estimate, the error in counts, the 5 V supply with anti-windup, the
+    200 µs delay and the friction feed-forward.  -> (time [s], angle minus target [counts])."""
+    from . import simulation
+
+    count = 2 * math.pi / 2**SENSOR_BITS
+    sensor = simulation.Sensor(count, design.filter, error_in_counts=design.error_in_counts)
+    actuator = simulation.Actuator(_supply(), delay=COMPUTE_DELAY,
+                                   friction_voltage=design.friction_voltage)
+    target = (start + counts) * count
+    t = np.array([0.0, duration])
+    response = simulation.simulate_cascade(drive, design.cascade(), t, np.full(2, target),
+                                           sensor=sensor, actuator=actuator, friction=True,
+                                           theta0=start * count)
+    return response.time, (response.theta - target) / count
 
 
 # --- fixed point ------------------------------------------------------------------------

@@ -45,10 +45,23 @@ class Sensor:
 
     resolution: float | None = None
     velocity: VelocityFilter | None = None
+    error_in_counts: bool = False  # the position error rounded to whole ``resolution`` steps
 
     def __post_init__(self) -> None:
         if self.resolution is not None and not self.resolution > 0:
             raise ValueError(f"angle resolution must be > 0, got {self.resolution}")
+        if self.error_in_counts and self.resolution is None:
+            raise ValueError("a position error in whole counts needs a resolution")
+
+    def position_error(self, reference: float, theta: float) -> float:
+        """The error the position controller acts on [rad]: the reference less the measured
+        angle, with ``error_in_counts`` rounded (half up) to whole counts, as the redesign's
+        firmware does (``controller.h``)."""
+        error = reference - self.angle(theta)
+        if not self.error_in_counts:
+            return error
+        assert self.resolution is not None
+        return self.resolution * math.floor(error / self.resolution + 0.5 + 1e-9)
 
     def angle(self, theta: float) -> float:
         """The measured angle of the true angle ``theta`` [rad]."""
@@ -66,18 +79,24 @@ class Actuator:
     ``u[k-1]``, as the firmware does (``firmware/mbot/src/core/controller.h``); without it the
     recursion of Eq. (101) as printed keeps its unsaturated output, winds up, and large steps
     limit-cycle at the supply.  ``delay`` [s] holds each new voltage back by a multiple of the
-    integration step, shorter than the velocity period.
+    integration step, shorter than the velocity period.  ``friction_voltage`` [V] adds the
+    feed-forward ``V_f sign(ω_cmd)`` to the velocity controller's output (the redesign's, see
+    :func:`mbotlib.redesign.design`); the controller's stored output is the saturated voltage
+    less it.
     """
 
     voltage_limit: float | None = None
     anti_windup: bool = True
     delay: float = 0.0
+    friction_voltage: float = 0.0
 
     def __post_init__(self) -> None:
         if self.voltage_limit is not None and not self.voltage_limit > 0:
             raise ValueError(f"voltage_limit must be > 0, got {self.voltage_limit}")
         if not (self.delay >= 0 and math.isfinite(self.delay)):
             raise ValueError(f"the compute delay must be >= 0 s, got {self.delay}")
+        if not (self.friction_voltage >= 0 and math.isfinite(self.friction_voltage)):
+            raise ValueError(f"friction_voltage must be >= 0 V, got {self.friction_voltage}")
 
     def saturate(self, command: float) -> float:
         """The voltage the drive can receive for the controller's ``command`` [V]."""
@@ -264,13 +283,16 @@ class _Loop:
         estimate = None if sensor.velocity is None else _VelocityEstimate(sensor.velocity)
         period = velocity.steps * stepper.step
         rows: list[tuple[float, ...]] = []
-        omega_cmd = command = applied = 0.0
+        omega_cmd = command = applied = friction = 0.0
         pending: tuple[int, float] | None = None
         last_angle = sensor.angle(stepper.theta)
         for j, (ref_j, ff_j, load_j) in enumerate(zip(ref.tolist(), feedforward.tolist(),
                                                        load.tolist(), strict=True)):
             if j % self.position.steps == 0:
-                omega_cmd = self.position.recursion(ref_j - sensor.angle(stepper.theta)) + ff_j
+                omega_cmd = self.position.recursion(
+                    sensor.position_error(ref_j, stepper.theta)) + ff_j
+                friction = math.copysign(self.actuator.friction_voltage, omega_cmd) \
+                    if omega_cmd else 0.0
             if j % velocity.steps == 0:
                 if estimate is None:
                     speed = stepper.omega
@@ -278,10 +300,10 @@ class _Loop:
                     angle = sensor.angle(stepper.theta)
                     speed = estimate((angle - last_angle) / period)
                     last_angle = angle
-                command = velocity.recursion(omega_cmd - speed)
+                command = velocity.recursion(omega_cmd - speed) + friction
                 clamped = self.actuator.saturate(command)
                 if self.actuator.anti_windup:
-                    velocity.recursion.hold_output(clamped)
+                    velocity.recursion.hold_output(clamped - friction)
                 pending = (j + self.delay, clamped)
             if pending is not None and j >= pending[0]:
                 applied, pending = pending[1], None

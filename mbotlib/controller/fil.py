@@ -309,30 +309,13 @@ def replay_plant(drive: Drive, fil: FilResponse, step: float = PLANT_STEP) -> Ar
 
 # --- settling after a step of all six joints (Chapter 8) ----------------------------------
 
-#: §4.1's position-loop requirement as Chapter 8 reads it on the firmware: the joint settles
-#: into the band of :func:`settling_band` within ``t_s`` = 96 ms (Eq. (61)) of the end of the
-#: planned profile (the step the loop sees is the reference's arrival), and, ``ζ = 1``
-#: (Eq. (62)), never passes the target by more than :data:`OVERSHOOT_LIMIT` counts.
-SETTLING_FRACTION = 0.01  # Eq. (58), (63): the decay to 1 % in t_s
-#: "No overshoot" resolved by the 14-bit sensor: the rest position itself may lie up to one
-#: count past the target (the loop rests on the count nearest it).
-OVERSHOOT_LIMIT = 1.0  # [counts]
-
-
-def settling_band(step: ArrayLike) -> NDArray[np.float64]:
-    """The settling band of a step of ``step`` counts: 1 % of it (Eq. (58), (63)), or one
-    sensor count where that is less (no band narrower than the sensor resolves)."""
-    return np.maximum(SETTLING_FRACTION * np.abs(np.asarray(step, dtype=float)), 1.0)
-
-
 @dataclass(frozen=True)
 class StepSettling:
     """A ``G3`` step of all six joints on the firmware in the loop, from the plant's angles in the
     harness trace, per joint in sensor counts: the final error against the target, the
-    peak-to-peak over the last ``window`` seconds (a limit cycle if above 2), the overshoot past
-    the target (0 if it never passes it); the settling time [s] into :func:`settling_band` from
-    the end of the planned profile (the firmware's stream probe falling; 0 if the joint is in
-    the band then, nan if it is outside at the end of the run)."""
+    peak-to-peak over the last ``window`` seconds (a limit cycle if above 2), and the overshoot
+    and the settling time [s] of :func:`mbotlib.redesign.overshoot_and_settling`, from the end
+    of the planned profile (the firmware's stream probe falling)."""
 
     final_error: Array
     peak_to_peak: Array
@@ -370,13 +353,8 @@ def step_settling(start_deg: ArrayLike, target_deg: ArrayLike, duration: float =
     time = run.trace.tick_time
     last = time >= time[-1] - window
     step = np.radians(target - start) / count
-    overshoot = np.maximum(0.0, (error * np.sign(step)).max(axis=0))
     end = _profile_end(run.trace)
-    after = time >= end
-    outside = np.abs(error[after]) > settling_band(step)
-    settling = np.array([np.nan if outside[-1, j] else
-                         time[after][np.nonzero(outside[:, j])[0][-1] + 1] - end
-                         if outside[:, j].any() else 0.0 for j in range(6)])
+    overshoot, settling = redesign.overshoot_and_settling(time, error, step, end)
     return StepSettling(error[-1], np.ptp(error[last], axis=0), overshoot, settling, end, step,
                         time, error)
 
