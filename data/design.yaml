@@ -57,6 +57,11 @@ tool_rotation_x:
   unit: deg
   source: "§2.2, p. 11; §2.4, p. 14"
   note: "The tool transform is a rotation R_x(90 deg) of the last link."
+base_mount_rotation_x:
+  value: 180
+  unit: deg
+  source: "Abstract; §1.3, p. 7; §2.1, p. 10"
+  note: "The arm hangs from the surgical microscope boom and 'operates in inverted +z-axis': the base z axis points down, so the base is an upright world frame turned by R_x(180 deg). The mount's height and its turn about the vertical are not published (zero in mbot.urdf)."
 sample_period_inner:
   value: 800
   unit: us

@@ -16,14 +16,13 @@ Conventions (stated once, used everywhere):
   default; its centre is not published.
 
 Two implementations: a vectorized iterative Newton–Euler after Craig [13] (``rnea`` and
-everything built on it, batched over poses), and a pinocchio model (``pinocchio_model``,
-``urdf``) used as the independent cross-check and for export.
+everything built on it, batched over poses), and a pinocchio model (``pinocchio_model``) used
+as the independent cross-check.  :mod:`mbotlib.urdf` exports the arm as a URDF.
 """
 
 from __future__ import annotations
 
 import math
-import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cache
@@ -275,7 +274,7 @@ def inverse_dynamics(q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, *,
     return tau
 
 
-# ------------------------------------------------------------------ pinocchio, URDF
+# ------------------------------------------------------------------ pinocchio
 
 
 def pinocchio_model(kin: MDHModel | None = None, links: LinkInertia | None = None):  # noqa: ANN201
@@ -302,73 +301,17 @@ def pinocchio_model(kin: MDHModel | None = None, links: LinkInertia | None = Non
     return model
 
 
-def _exact(rotation: Array) -> Array:
+def exact_rotation(rotation: Array) -> Array:
     """A rotation with the floating-point noise of cos/sin of multiples of pi/2 removed."""
     return np.vectorize(_c.exact, otypes=[float])(rotation)
 
 
 def _rot_x(angle: float) -> Array:
-    return _exact(rot_x(angle))
+    return exact_rotation(rot_x(angle))
 
 
 def _rot_z(angle: float) -> Array:
-    return _exact(rot_z(angle))
-
-
-def urdf(kin: MDHModel | None = None, links: LinkInertia | None = None) -> str:
-    """A URDF of the arm (links ``base``, ``link1``..``link6``, ``tool``; SI units).
-
-    Each joint origin is the MDH placement as ``xyz``/``rpy``; inertias are about each link's
-    centre of mass in the link frame, as URDF requires.  URDF has no gravity element: load it
-    with the base z axis pointing down (gravity along +z of {0}, see the module notes).
-    """
-    from scipy.spatial.transform import Rotation
-
-    kin = kin or mbot()
-    links = links or mbot_inertia()
-
-    def origin(rotation: Array, xyz: Array) -> str:
-        with warnings.catch_warnings():  # gimbal lock is harmless: the rotation is kept exactly
-            warnings.simplefilter("ignore", UserWarning)
-            rpy = Rotation.from_matrix(rotation).as_euler("xyz")
-        return (f'<origin xyz="{_fmt(xyz)}" rpy="{_fmt(rpy)}"/>')
-
-    parts = ['<?xml version="1.0"?>', '<robot name="mbot">', '  <link name="base"/>']
-    parent = "base"
-    for i in range(6):
-        rotation = _rot_x(kin.alpha[i]) @ _rot_z(kin.offset[i])
-        xyz = np.array([kin.a[i], 0.0, 0.0]) + _rot_x(kin.alpha[i]) @ np.array([0, 0, kin.d[i]])
-        inertia = links.inertia[i]
-        parts += [
-            f'  <link name="link{i + 1}">',
-            "    <inertial>",
-            f'      <origin xyz="{_fmt(links.com[i])}" rpy="0 0 0"/>',
-            f'      <mass value="{links.mass[i]:.12g}"/>',
-            f'      <inertia ixx="{inertia[0, 0]:.12g}" ixy="{inertia[0, 1]:.12g}" '
-            f'ixz="{inertia[0, 2]:.12g}" iyy="{inertia[1, 1]:.12g}" iyz="{inertia[1, 2]:.12g}" '
-            f'izz="{inertia[2, 2]:.12g}"/>',
-            "    </inertial>",
-            "  </link>",
-            f'  <joint name="joint{i + 1}" type="revolute">',
-            f'    <parent link="{parent}"/>',
-            f'    <child link="link{i + 1}"/>',
-            f"    {origin(rotation, xyz)}",
-            '    <axis xyz="0 0 1"/>',
-            f'    <limit lower="{kin.lower[i]:.12g}" upper="{kin.upper[i]:.12g}" effort="1" '
-            'velocity="8"/>',
-            "  </joint>",
-        ]
-        parent = f"link{i + 1}"
-    parts += ['  <link name="tool"/>',
-              '  <joint name="tool_mount" type="fixed">',
-              '    <parent link="link6"/>', '    <child link="tool"/>',
-              f"    {origin(kin.tool[:3, :3], kin.tool[:3, 3])}",
-              "  </joint>", "</robot>", ""]
-    return "\n".join(parts)
-
-
-def _fmt(values: ArrayLike) -> str:
-    return " ".join(f"{float(v):.12g}" for v in np.asarray(values).ravel())
+    return exact_rotation(rot_z(angle))
 
 
 def physically_consistent(inertia: ArrayLike) -> NDArray[np.bool_]:
