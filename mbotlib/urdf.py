@@ -103,15 +103,7 @@ def document(kin: MDHModel | None = None, links: LinkInertia | None = None,
         link = ET.SubElement(robot, "link", name=child)
         _inertial(link, links.mass[i], links.com[i], links.inertia[i])
         _visuals(link, _next_origin(kin, i), radius)
-        joint = ET.SubElement(robot, "joint", name=f"joint{i + 1}", type="revolute")
-        ET.SubElement(joint, "parent", link=parent)
-        ET.SubElement(joint, "child", link=child)
-        rotation = exact_rotation(rot_x(kin.alpha[i])) @ exact_rotation(rot_z(kin.offset[i]))
-        _origin(joint, rotation, exact_rotation(rot_x(kin.alpha[i])) @ np.array([0.0, 0.0, kin.d[i]])
-                + np.array([kin.a[i], 0.0, 0.0]))
-        ET.SubElement(joint, "axis", xyz="0 0 1")
-        ET.SubElement(joint, "limit", lower=_text(limits.lower[i]), upper=_text(limits.upper[i]),
-                      effort=_text(limits.effort), velocity=_text(limits.velocity))
+        _revolute_joint(robot, i, parent, child, kin, limits)
         parent = child
     ET.SubElement(robot, "link", name="tool")
     _fixed_joint(robot, "tool_mount", parent, "tool", exact_rotation(kin.tool[:3, :3]),
@@ -139,21 +131,23 @@ def _check(kin: MDHModel, links: LinkInertia, limits: JointLimits) -> None:
         if np.shape(values) != (N_JOINTS,):
             raise DataError(f"URDF: {name} needs one value per joint, got shape "
                             f"{np.shape(values)}")
-    everything = {**arrays, "tool": kin.tool, "centre of mass": links.com,
-                  "inertia": links.inertia, "effort": limits.effort, "velocity": limits.velocity}
-    for name, values in everything.items():
-        if not np.all(np.isfinite(values)):
-            raise DataError(f"URDF: {name} is not finite: {np.asarray(values).tolist()}")
+    everything: dict[str, ArrayLike] = {
+        **arrays, "tool": kin.tool, "centre of mass": links.com, "inertia": links.inertia,
+        "effort": limits.effort, "velocity": limits.velocity}
+    for name, value in everything.items():
+        if not np.all(np.isfinite(value)):
+            raise DataError(f"URDF: {name} is not finite: {np.asarray(value).tolist()}")
     for i in range(N_JOINTS):
         if not links.mass[i] > 0:
-            raise DataError(f"URDF: link{i + 1} has mass {links.mass[i]!r} kg; it must be > 0")
+            raise DataError(f"URDF: link{i + 1} has mass {float(links.mass[i])!r} kg; "
+                            "it must be > 0")
         if not physically_consistent(links.inertia[i]):
             raise DataError(f"URDF: link{i + 1}'s inertia tensor is not one of a rigid body "
                             f"(positive definite, triangle inequality): "
                             f"{links.inertia[i].tolist()}")
         if not limits.lower[i] < limits.upper[i]:
-            raise DataError(f"URDF: joint{i + 1} range [{limits.lower[i]!r}, "
-                            f"{limits.upper[i]!r}] rad is empty")
+            raise DataError(f"URDF: joint{i + 1} range [{float(limits.lower[i])!r}, "
+                            f"{float(limits.upper[i])!r}] rad is empty")
     if not (limits.effort > 0 and limits.velocity > 0):
         raise DataError(f"URDF: the effort ({limits.effort!r} N·m) and velocity "
                         f"({limits.velocity!r} rad/s) limits must be positive")
@@ -179,6 +173,21 @@ def _origin(parent: ET.Element, rotation: Array, xyz: ArrayLike) -> None:
     ET.SubElement(parent, "origin", xyz=_texts(xyz), rpy=_texts(rpy))
 
 
+def _revolute_joint(robot: ET.Element, i: int, parent: str, child: str, kin: MDHModel,
+                    limits: JointLimits) -> None:
+    """Joint ``i + 1`` about z of its link's frame, at the placement
+    ``Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(offset_i) Tz(d_i)`` of Eq. (2) (Table 2.1, ``q_i = 0``)."""
+    joint = ET.SubElement(robot, "joint", name=f"joint{i + 1}", type="revolute")
+    ET.SubElement(joint, "parent", link=parent)
+    ET.SubElement(joint, "child", link=child)
+    tilt = exact_rotation(rot_x(kin.alpha[i]))
+    _origin(joint, tilt @ exact_rotation(rot_z(kin.offset[i])),
+            np.array([kin.a[i], 0.0, 0.0]) + tilt @ np.array([0.0, 0.0, kin.d[i]]))
+    ET.SubElement(joint, "axis", xyz="0 0 1")
+    ET.SubElement(joint, "limit", lower=_text(limits.lower[i]), upper=_text(limits.upper[i]),
+                  effort=_text(limits.effort), velocity=_text(limits.velocity))
+
+
 def _fixed_joint(robot: ET.Element, name: str, parent: str, child: str, rotation: Array,
                  xyz: ArrayLike) -> None:
     joint = ET.SubElement(robot, "joint", name=name, type="fixed")
@@ -191,9 +200,9 @@ def _inertial(link: ET.Element, mass: float, com: Array, inertia: Array) -> None
     inertial = ET.SubElement(link, "inertial")
     ET.SubElement(inertial, "origin", xyz=_texts(com), rpy="0 0 0")
     ET.SubElement(inertial, "mass", value=_text(mass))
-    ET.SubElement(inertial, "inertia", **{f"i{'xyz'[r]}{'xyz'[c]}": _text(inertia[r, c])
-                                          for r, c in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2),
-                                                       (2, 2))})
+    ET.SubElement(inertial, "inertia", {f"i{'xyz'[r]}{'xyz'[c]}": _text(inertia[r, c])
+                                        for r, c in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2),
+                                                     (2, 2))})
 
 
 def _next_origin(kin: MDHModel, i: int) -> Array:

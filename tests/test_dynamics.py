@@ -1,4 +1,5 @@
-"""Dynamics: batched Newton–Euler cross-checked against pinocchio, URDF round trip, Eq. (36)."""
+"""Dynamics: batched Newton–Euler cross-checked against pinocchio, Eq. (36) (the URDF export:
+tests/test_urdf.py)."""
 
 import numpy as np
 import pinocchio as pin
@@ -65,17 +66,6 @@ def test_gravity_torque_from_first_principles():
             expected[i] = -moment @ axis
         np.testing.assert_allclose(dynamics.gravity_torque(q), expected, atol=1e-15)
     assert links.gravity[2] > 0 and not links.gravity[:2].any()   # "inverted +z" (§2.1)
-
-
-def test_urdf_round_trip(reference, states):
-    model, data = reference
-    loaded = pin.buildModelFromXML(dynamics.urdf())
-    loaded.gravity.linear = dynamics.mbot_inertia().gravity
-    loaded_data = loaded.createData()
-    assert loaded.njoints == model.njoints
-    for q, qd, qdd in list(zip(*states, strict=True))[:30]:
-        np.testing.assert_allclose(pin.rnea(loaded, loaded_data, q, qd, qdd),
-                                   pin.rnea(model, data, q, qd, qdd), atol=1e-12)
 
 
 def test_payload_adds_mass_at_the_tool_point():
