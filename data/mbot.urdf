@@ -1,5 +1,6 @@
 <?xml version="1.0"?>
 <robot name="mbot">
+  <!-- Generated from the thesis model by `python -m mbotlib.urdf`; do not edit. -->
   <material name="link">
     <color rgba="0.8 0.8 0.85 1.0" />
   </material>

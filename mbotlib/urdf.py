@@ -60,8 +60,9 @@ class JointLimits:
 
 
 def stall_torque() -> float:
-    """The largest torque a drive holds at its joint: the motor's stall torque at the 5 V drive
-    supply (§5.3), ``k_m V / R_a``, through the gearbox, ``× K_r`` (Table 5.1)."""
+    """The largest torque a drive holds at its joint: the motor's torque at rest on the 5 V
+    drive supply (§5.3), ``k_m V / R_a`` (Eq. (64) and (66) with no back-EMF), through the
+    gearbox, ``× K_r`` (Table 5.1 as printed)."""
     drive = table_5_1()
     supply = scalar("drive_supply_voltage").si
     return drive["K_r"] * drive["k_m"] * supply / drive["R_a"]
@@ -69,11 +70,11 @@ def stall_torque() -> float:
 
 def joint_limits(kin: MDHModel | None = None) -> JointLimits:
     """The joint ranges of ``kin`` (the first octant of §6.1.2 for the thesis arm), the
-    :func:`stall_torque` and the maximum drive speed of Table 5.1 (``omega_max``, 7.6 rad/s as
-    printed; the identified drive reaches more, see ledger ``appA.t51.omega_max``)."""
+    :func:`stall_torque` and the maximum drive speed of Table 5.1 (``omega_max`` as printed;
+    the identified drive reaches more, see ledger ``appA.t51.omega_max``)."""
     kin = kin or mbot()
     return JointLimits(np.asarray(kin.lower, dtype=float), np.asarray(kin.upper, dtype=float),
-                       stall_torque(), float(scalar("max_drive_speed").si))
+                       stall_torque(), table_5_1()["omega_max"])
 
 
 def document(kin: MDHModel | None = None, links: LinkInertia | None = None,
@@ -90,6 +91,8 @@ def document(kin: MDHModel | None = None, links: LinkInertia | None = None,
     limits = limits or joint_limits(kin)
     _check(kin, links, limits)
     robot = ET.Element("robot", name="mbot")
+    robot.append(ET.Comment(" Generated from the thesis model by `python -m mbotlib.urdf`; "
+                            "do not edit. "))
     for name, rgba in COLOURS.items():
         ET.SubElement(ET.SubElement(robot, "material", name=name), "color", rgba=rgba)
     ET.SubElement(robot, "link", name="world")

@@ -129,6 +129,9 @@ def test_every_link_with_length_has_a_bar_from_its_joint_to_the_next():
                                  key=np.linalg.norm)
             np.testing.assert_allclose(ends_of_bar, [np.zeros(3), reach[:3]], atol=1e-15)
     assert with_length == [3, 4]
+    model = pin.buildModelFromUrdf(str(urdf.shipped_file()))
+    visual = pin.buildGeomFromUrdf(model, str(urdf.shipped_file()), pin.GeometryType.VISUAL)
+    assert visual.ngeoms == 6 + len(with_length)    # what pinocchio's meshcat viewer draws
 
 
 def test_limits_come_from_the_drive_data_and_the_joint_ranges(tree):
