@@ -26,7 +26,6 @@ parser reads exactly the model's values: ``pi/2`` is ``1.5707963267948966``.
 from __future__ import annotations
 
 import math
-import warnings
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
@@ -166,14 +165,22 @@ def _texts(values: ArrayLike) -> str:
 
 
 def _origin(parent: ET.Element, rotation: Array, xyz: ArrayLike) -> None:
-    """``<origin xyz rpy>`` of a rotation and a translation; URDF's ``rpy`` is the fixed-axis
-    x-y-z sequence ``R = Rz(yaw) Ry(pitch) Rx(roll)``."""
-    from scipy.spatial.transform import Rotation
+    ET.SubElement(parent, "origin", xyz=_texts(xyz), rpy=_texts(rpy(rotation)))
 
-    with warnings.catch_warnings():  # gimbal lock is harmless: the rotation is kept exactly
-        warnings.simplefilter("ignore", UserWarning)
-        rpy = Rotation.from_matrix(rotation).as_euler("xyz")
-    ET.SubElement(parent, "origin", xyz=_texts(xyz), rpy=_texts(rpy))
+
+def rpy(rotation: ArrayLike) -> tuple[float, float, float]:
+    """URDF's ``rpy`` of a rotation: the fixed-axis angles of ``R = Rz(yaw) Ry(pitch) Rx(roll)``.
+
+    In closed form, so that a rotation by multiples of 90 degrees gives angles that are exactly
+    multiples of ``math.pi/2``; at ``pitch = ±pi/2`` (gimbal lock) the yaw is taken as zero.
+    Checked against the rotation it came from in ``tests/test_urdf.py``.
+    """
+    r = np.asarray(rotation, dtype=float).tolist()
+    cos_pitch = math.hypot(r[0][0], r[1][0])
+    pitch = math.atan2(-r[2][0], cos_pitch)
+    if cos_pitch > 1e-12:
+        return (math.atan2(r[2][1], r[2][2]), pitch, math.atan2(r[1][0], r[0][0]))
+    return (math.atan2(-r[1][2], r[1][1]), pitch, 0.0)
 
 
 def _revolute_joint(robot: ET.Element, i: int, parent: str, child: str, kin: MDHModel,

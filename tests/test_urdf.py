@@ -10,14 +10,17 @@ import math
 import shutil
 import subprocess
 import xml.etree.ElementTree as ET
+from itertools import permutations, product
 
 import numpy as np
 import pinocchio as pin
 import pytest
 import yourdfpy
+from scipy.spatial.transform import Rotation
 
 from mbotlib import data, dynamics, kinematics, urdf
 from mbotlib.data import DataError
+from mbotlib.transforms import rot_x, rot_y, rot_z
 
 
 @pytest.fixture(scope="module")
@@ -170,6 +173,26 @@ def test_numbers_parse_back_to_the_models_exactly(tree):
     numbers = [float(x) for element in tree.iter() for value in element.attrib.values()
                for x in value.split() if x[:1] in "-0123456789"]
     assert not [x for x in numbers if x == 0 and math.copysign(1.0, x) < 0]   # no signed zero
+
+
+def test_rpy_gives_back_the_rotation_and_exact_right_angles():
+    def rebuilt(angles: tuple[float, float, float]) -> np.ndarray:
+        roll, pitch, yaw = angles
+        return rot_z(yaw) @ rot_y(pitch) @ rot_x(roll)
+
+    for rotation in Rotation.random(300, random_state=18).as_matrix():
+        np.testing.assert_allclose(rebuilt(urdf.rpy(rotation)), rotation, atol=1e-13)
+    right_angles = 0
+    for columns, signs in product(permutations(range(3)), product((1.0, -1.0), repeat=3)):
+        rotation = np.zeros((3, 3))
+        rotation[range(3), columns] = signs
+        if np.linalg.det(rotation) < 0:
+            continue
+        angles = urdf.rpy(rotation)
+        assert all(a == round(a / (math.pi / 2)) * (math.pi / 2) for a in angles), angles
+        np.testing.assert_allclose(rebuilt(angles), rotation, atol=1e-15)
+        right_angles += 1
+    assert right_angles == 24    # every rotation by multiples of 90 degrees, gimbal locks included
 
 
 def _broken(field: str, value) -> dict:
