@@ -34,6 +34,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="0 0 1" />
     <limit lower="0.0" upper="1.5707963267948966" effort="0.22410935779816513" velocity="7.6" />
+    <dynamics damping="0.0013131952662400002" friction="0.013971055999999999" />
   </joint>
   <link name="link2">
     <inertial>
@@ -55,6 +56,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="-1.5707963267948966 -1.5707963267948966 0.0" />
     <axis xyz="0 0 1" />
     <limit lower="0.0" upper="0.7853981633974483" effort="0.22410935779816513" velocity="7.6" />
+    <dynamics damping="0.0013131952662400002" friction="0.013971055999999999" />
   </joint>
   <link name="link3">
     <inertial>
@@ -83,6 +85,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="1.5707963267948966 0.0 0.0" />
     <axis xyz="0 0 1" />
     <limit lower="0.0" upper="0.7853981633974483" effort="0.22410935779816513" velocity="7.6" />
+    <dynamics damping="0.0013131952662400002" friction="0.013971055999999999" />
   </joint>
   <link name="link4">
     <inertial>
@@ -111,6 +114,7 @@
     <origin xyz="0.05 0.0 0.0" rpy="-1.5707963267948966 1.5707963267948966 0.0" />
     <axis xyz="0 0 1" />
     <limit lower="0.0" upper="1.5707963267948966" effort="0.22410935779816513" velocity="7.6" />
+    <dynamics damping="0.0013131952662400002" friction="0.013971055999999999" />
   </joint>
   <link name="link5">
     <inertial>
@@ -132,6 +136,7 @@
     <origin xyz="0.0 -0.06 0.0" rpy="1.5707963267948966 0.0 0.0" />
     <axis xyz="0 0 1" />
     <limit lower="0.0" upper="1.5707963267948966" effort="0.22410935779816513" velocity="7.6" />
+    <dynamics damping="0.0013131952662400002" friction="0.013971055999999999" />
   </joint>
   <link name="link6">
     <inertial>
@@ -153,6 +158,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="-1.5707963267948966 0.0 0.0" />
     <axis xyz="0 0 1" />
     <limit lower="0.0" upper="1.5707963267948966" effort="0.22410935779816513" velocity="7.6" />
+    <dynamics damping="0.0013131952662400002" friction="0.013971055999999999" />
   </joint>
   <link name="tool" />
   <joint name="tool_mount" type="fixed">

@@ -15,6 +15,10 @@ it is stale).  Every number comes from the model and its data:
   ``world`` is +z in {0}, the gravity of :mod:`mbotlib.dynamics`.
 * Limits (:func:`joint_limits`): the first-octant joint ranges of §6.1.2 (the firmware's too),
   the drive's stall torque at the joint and Table 5.1's maximum drive speed.
+* Joint friction: the viscous and Coulomb terms of Eq. (36) seen at the joint
+  (:func:`mbotlib.dynamics.drive_friction`, Table 5.1) as ``<dynamics damping friction>``.
+  URDF has no element for the reflected rotor inertia ``K_r^2 J_m``
+  (:func:`mbotlib.dynamics.reflected_rotor_inertia`); a simulator must add it itself.
 * Visuals, for viewers only (RViz, meshcat): a bar along each link that has length, from its
   frame's origin to the next joint's, and a drive housing on every joint axis, sized from the
   shortest link.  No collision geometry: the thesis publishes no link shapes.
@@ -35,7 +39,14 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _components as _c
 from .data import DataError, data_dir, scalar, table_5_1
-from .dynamics import LinkInertia, exact_rotation, mbot_inertia, physically_consistent
+from .dynamics import (
+    JointFriction,
+    LinkInertia,
+    drive_friction,
+    exact_rotation,
+    mbot_inertia,
+    physically_consistent,
+)
 from .kinematics import N_JOINTS, MDHModel, mbot
 from .transforms import rot_x, rot_z
 
@@ -77,18 +88,19 @@ def joint_limits(kin: MDHModel | None = None) -> JointLimits:
 
 
 def document(kin: MDHModel | None = None, links: LinkInertia | None = None,
-             limits: JointLimits | None = None) -> str:
+             limits: JointLimits | None = None, friction: JointFriction | None = None) -> str:
     """The URDF of the arm (links ``world``, ``base``, ``link1``..``link6``, ``tool``; SI).
 
     Raises :class:`~mbotlib.data.DataError` naming the link or joint when the model cannot be
     a robot: a non-finite number, a mass that is not positive, an inertia tensor no rigid body
-    has (:func:`~mbotlib.dynamics.physically_consistent`), an empty joint range or a limit that
-    is not positive.
+    has (:func:`~mbotlib.dynamics.physically_consistent`), an empty joint range, a limit that
+    is not positive or a negative friction.
     """
     kin = kin or mbot()
     links = links or mbot_inertia()
     limits = limits or joint_limits(kin)
-    _check(kin, links, limits)
+    friction = friction or drive_friction()
+    _check(kin, links, limits, friction)
     robot = ET.Element("robot", name="mbot")
     robot.append(ET.Comment(" Generated from the thesis model by `python -m mbotlib.urdf`; "
                             "do not edit. "))
@@ -105,7 +117,7 @@ def document(kin: MDHModel | None = None, links: LinkInertia | None = None,
         link = ET.SubElement(robot, "link", name=child)
         _inertial(link, links.mass[i], links.com[i], links.inertia[i])
         _visuals(link, _next_origin(kin, i), radius)
-        _revolute_joint(robot, i, parent, child, kin, limits)
+        _revolute_joint(robot, i, parent, child, kin, limits, friction)
         parent = child
     ET.SubElement(robot, "link", name="tool")
     _fixed_joint(robot, "tool_mount", parent, "tool", exact_rotation(kin.tool[:3, :3]),
@@ -126,7 +138,8 @@ def write(path: Path | None = None) -> Path:
     return path
 
 
-def _check(kin: MDHModel, links: LinkInertia, limits: JointLimits) -> None:
+def _check(kin: MDHModel, links: LinkInertia, limits: JointLimits,
+           friction: JointFriction) -> None:
     arrays = {"alpha": kin.alpha, "a": kin.a, "d": kin.d, "offset": kin.offset,
               "lower": limits.lower, "upper": limits.upper, "mass": links.mass}
     for name, values in arrays.items():
@@ -135,7 +148,8 @@ def _check(kin: MDHModel, links: LinkInertia, limits: JointLimits) -> None:
                             f"{np.shape(values)}")
     everything: dict[str, ArrayLike] = {
         **arrays, "tool": kin.tool, "centre of mass": links.com, "inertia": links.inertia,
-        "effort": limits.effort, "velocity": limits.velocity}
+        "effort": limits.effort, "velocity": limits.velocity, "damping": friction.viscous,
+        "friction": friction.coulomb}
     for name, value in everything.items():
         if not np.all(np.isfinite(value)):
             raise DataError(f"URDF: {name} is not finite: {np.asarray(value).tolist()}")
@@ -153,6 +167,9 @@ def _check(kin: MDHModel, links: LinkInertia, limits: JointLimits) -> None:
     if not (limits.effort > 0 and limits.velocity > 0):
         raise DataError(f"URDF: the effort ({limits.effort!r} N·m) and velocity "
                         f"({limits.velocity!r} rad/s) limits must be positive")
+    if not (friction.viscous >= 0 and friction.coulomb >= 0):
+        raise DataError(f"URDF: the joint damping ({friction.viscous!r} N·m·s/rad) and "
+                        f"friction ({friction.coulomb!r} N·m) must not be negative")
 
 
 def _text(value: float) -> str:
@@ -184,7 +201,7 @@ def rpy(rotation: ArrayLike) -> tuple[float, float, float]:
 
 
 def _revolute_joint(robot: ET.Element, i: int, parent: str, child: str, kin: MDHModel,
-                    limits: JointLimits) -> None:
+                    limits: JointLimits, friction: JointFriction) -> None:
     """Joint ``i + 1`` about z of its link's frame, at the placement
     ``Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(offset_i) Tz(d_i)`` of Eq. (2) (Table 2.1, ``q_i = 0``)."""
     joint = ET.SubElement(robot, "joint", name=f"joint{i + 1}", type="revolute")
@@ -196,6 +213,8 @@ def _revolute_joint(robot: ET.Element, i: int, parent: str, child: str, kin: MDH
     ET.SubElement(joint, "axis", xyz="0 0 1")
     ET.SubElement(joint, "limit", lower=_text(limits.lower[i]), upper=_text(limits.upper[i]),
                   effort=_text(limits.effort), velocity=_text(limits.velocity))
+    ET.SubElement(joint, "dynamics", damping=_text(friction.viscous),
+                  friction=_text(friction.coulomb))
 
 
 def _fixed_joint(robot: ET.Element, name: str, parent: str, child: str, rotation: Array,

@@ -150,6 +150,18 @@ def test_limits_come_from_the_drive_data_and_the_joint_ranges(tree):
         assert float(limit.get("upper", "nan")) == kin.upper[i]
 
 
+def test_joint_friction_is_the_drives_at_the_joint(tree, shipped):
+    """Eq. (36)'s F: the viscous and Coulomb friction of Table 5.1 reflected to the joint."""
+    friction = dynamics.drive_friction()
+    for i in range(6):
+        element = _joint(tree, f"joint{i + 1}").find("dynamics")
+        assert element is not None
+        assert float(element.get("damping", "nan")) == friction.viscous > 0
+        assert float(element.get("friction", "nan")) == friction.coulomb > 0
+    np.testing.assert_array_equal(shipped.damping, np.full(6, friction.viscous))
+    np.testing.assert_array_equal(shipped.friction, np.full(6, friction.coulomb))
+
+
 def test_numbers_parse_back_to_the_models_exactly(tree):
     """``repr`` floats: every angle of a joint origin is exactly a multiple of ``math.pi/2``
     once parsed, and every inertial number is the model's double."""
@@ -218,10 +230,13 @@ def test_a_model_that_cannot_be_a_robot_is_refused(field, value, message):
         urdf.document(**_broken(field, value))
 
 
-def test_limits_that_are_not_positive_are_refused():
+def test_limits_that_are_not_positive_and_negative_friction_are_refused():
     limits = dataclasses.replace(urdf.joint_limits(), effort=0.0)
     with pytest.raises(DataError, match="effort .* must be positive"):
         urdf.document(limits=limits)
+    friction = dataclasses.replace(dynamics.drive_friction(), viscous=-1e-3)
+    with pytest.raises(DataError, match="damping .* must not be negative"):
+        urdf.document(friction=friction)
 
 
 def test_a_malformed_data_file_fails_with_the_data_layers_error(tmp_path, monkeypatch):
