@@ -138,6 +138,20 @@ def write(path: Path | None = None) -> Path:
     return path
 
 
+def rpy(rotation: ArrayLike) -> tuple[float, float, float]:
+    """URDF's ``rpy`` of a rotation: the fixed-axis angles of ``R = Rz(yaw) Ry(pitch) Rx(roll)``.
+
+    In closed form, so that a rotation by multiples of 90 degrees gives angles that are exactly
+    multiples of ``math.pi/2``; at ``pitch = ±pi/2`` (gimbal lock) the yaw is taken as zero.
+    """
+    r = np.asarray(rotation, dtype=float).tolist()
+    cos_pitch = math.hypot(r[0][0], r[1][0])
+    pitch = math.atan2(-r[2][0], cos_pitch)
+    if cos_pitch > 1e-12:
+        return (math.atan2(r[2][1], r[2][2]), pitch, math.atan2(r[1][0], r[0][0]))
+    return (math.atan2(-r[1][2], r[1][1]), pitch, 0.0)
+
+
 def _check(kin: MDHModel, links: LinkInertia, limits: JointLimits,
            friction: JointFriction) -> None:
     arrays = {"alpha": kin.alpha, "a": kin.a, "d": kin.d, "offset": kin.offset,
@@ -183,21 +197,6 @@ def _texts(values: ArrayLike) -> str:
 
 def _origin(parent: ET.Element, rotation: Array, xyz: ArrayLike) -> None:
     ET.SubElement(parent, "origin", xyz=_texts(xyz), rpy=_texts(rpy(rotation)))
-
-
-def rpy(rotation: ArrayLike) -> tuple[float, float, float]:
-    """URDF's ``rpy`` of a rotation: the fixed-axis angles of ``R = Rz(yaw) Ry(pitch) Rx(roll)``.
-
-    In closed form, so that a rotation by multiples of 90 degrees gives angles that are exactly
-    multiples of ``math.pi/2``; at ``pitch = ±pi/2`` (gimbal lock) the yaw is taken as zero.
-    Checked against the rotation it came from in ``tests/test_urdf.py``.
-    """
-    r = np.asarray(rotation, dtype=float).tolist()
-    cos_pitch = math.hypot(r[0][0], r[1][0])
-    pitch = math.atan2(-r[2][0], cos_pitch)
-    if cos_pitch > 1e-12:
-        return (math.atan2(r[2][1], r[2][2]), pitch, math.atan2(r[1][0], r[0][0]))
-    return (math.atan2(-r[1][2], r[1][1]), pitch, 0.0)
 
 
 def _revolute_joint(robot: ET.Element, i: int, parent: str, child: str, kin: MDHModel,

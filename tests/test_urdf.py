@@ -54,7 +54,8 @@ def _numbers(text: str | None) -> list[float]:
 def test_shipped_file_is_what_the_generator_writes():
     """A model or data change (or a hand edit of the file) fails here until
     `python -m mbotlib.urdf` is run."""
-    assert urdf.shipped_file().read_text(encoding="utf-8") == urdf.document()
+    assert urdf.shipped_file().read_text(encoding="utf-8") == urdf.document(), \
+        "data/mbot.urdf is stale: run `python -m mbotlib.urdf`"
 
 
 def test_generator_detects_a_changed_model(tmp_path):
