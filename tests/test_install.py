@@ -1,5 +1,6 @@
-"""A non-editable install works outside a clone: the wheel carries the thesis data, and
-``kinematics.fkine`` runs from it (``pip install .`` used to raise ``DataError``)."""
+"""A non-editable install works outside a clone: the wheel carries the thesis data (the URDF
+included), and ``kinematics.fkine`` runs from it (``pip install .`` used to raise
+``DataError``)."""
 
 from __future__ import annotations
 
@@ -46,14 +47,16 @@ def test_an_installed_mbotlib_runs_fkine_outside_a_clone(wheel: Path, tmp_path: 
     site = tmp_path / "site"
     subprocess.run([sys.executable, "-m", "pip", "install", "-q", "--no-deps", "--no-index",
                     "--target", str(site), str(wheel)], check=True, cwd=tmp_path)
-    script = ("import mbotlib, mbotlib.data as d; from mbotlib import kinematics; "
+    script = ("import mbotlib, mbotlib.data as d; from mbotlib import kinematics, urdf; "
               "import numpy as np; T = kinematics.fkine([0] * 6); "
-              "print(mbotlib.__file__); print(d.data_dir()); print(np.isfinite(T).all())")
+              "print(mbotlib.__file__); print(d.data_dir()); print(np.isfinite(T).all()); "
+              "print(urdf.shipped_file().read_text() == urdf.document())")
     # The installed copy comes first on the path, before the environment's (editable) one.
     env = {**os.environ, "PYTHONPATH": str(site)}
     result = subprocess.run([sys.executable, "-c", script], cwd=tmp_path, env=env,
                             capture_output=True, text=True)
     assert result.returncode == 0, result.stderr[-2000:]
-    module, data_dir, finite = result.stdout.split()
+    module, data_dir, finite, urdf_shipped = result.stdout.split()
     assert Path(module).is_relative_to(site) and Path(data_dir) == site / "mbotlib" / "_data"
     assert finite == "True"
+    assert urdf_shipped == "True"   # the installed mbot.urdf, and the generator runs there
