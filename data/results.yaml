@@ -2,7 +2,7 @@ title: Results of our own system, beyond the thesis
 notebook: notebooks/ch08_controller_redesign.ipynb
 results:
 - id: r8.linear.rise_inner
-  source: §4.1.1, Eq. (53)
+  source: §4.1, Eq. (53)
   quantity: velocity-loop rise time of the redesign, worst joint and inertia (linear model)
   unit: ms
   kind: upper-bound
@@ -15,7 +15,7 @@ results:
   status: meets
   evidence: companion
 - id: r8.linear.overshoot_inner
-  source: §4.1.1, Eq. (56)
+  source: §4.1, Eq. (56)
   quantity: velocity-loop overshoot of the redesign, worst joint and inertia (linear model)
   unit: '%'
   kind: upper-bound
@@ -28,7 +28,7 @@ results:
   status: meets
   evidence: companion
 - id: r8.linear.rise_outer
-  source: §4.1.1, Eq. (60)
+  source: §4.1, Eq. (60)
   quantity: position-loop rise time of the redesign, worst joint and inertia (linear model)
   unit: ms
   kind: upper-bound
@@ -41,12 +41,12 @@ results:
   status: meets
   evidence: companion
 - id: r8.linear.settling_outer
-  source: §4.1.1, Eq. (61)
+  source: §4.1, Eq. (61)
   quantity: position-loop settling time of the redesign, worst joint and inertia (linear model)
   unit: ms
   kind: upper-bound
   target: 96
-  ours: 28.8
+  ours: 35.2
   tolerance:
     abs: 0
   regression:
@@ -59,7 +59,7 @@ results:
   unit: counts
   kind: upper-bound
   target: 1.0
-  ours: 0.58
+  ours: 0.61
   tolerance:
     abs: 0
   regression:
@@ -85,7 +85,80 @@ results:
   unit: counts
   kind: upper-bound
   target: 1.0
-  ours: 0.94
+  ours: 0.98
+  tolerance:
+    abs: 0
+  regression:
+    abs: 0.05
+  status: meets
+  evidence: companion
+- id: r8.random.peak_to_peak_max
+  source: Chapter 8, firmware in the loop
+  quantity: 'random steps in the octant, random inertias: largest peak-to-peak over the last second (redesign)'
+  unit: counts
+  kind: upper-bound
+  target: 2.0
+  ours: 0.0
+  tolerance:
+    abs: 0
+  regression:
+    abs: 0.05
+  status: meets
+  evidence: companion
+- id: r8.random.settling_max
+  source: §4.1, Eq. (61)
+  quantity: 'random steps in the octant, random inertias: longest settling into max(1 % of the step, 1
+    count) from the end of the planned profile (redesign)'
+  unit: ms
+  kind: upper-bound
+  target: 96
+  ours: 24.8
+  tolerance:
+    abs: 0
+  regression:
+    abs: 1.0
+  status: meets
+  evidence: companion
+- id: r8.random.overshoot_max
+  source: §4.1, Eq. (62)
+  quantity: 'random steps in the octant, random inertias: largest overshoot past the target (redesign)'
+  unit: counts
+  kind: upper-bound
+  target: 1.0
+  ours: 1.31
+  tolerance:
+    abs: 0
+  regression:
+    abs: 0.05
+  status: misses
+  evidence: companion
+  note: '"No overshoot" (zeta = 1) read as at most one sensor count. At the end of a profiled move a joint
+    can arrive fast enough to pass the count nearest its target and stop just beyond one count (the stick-slip
+    of a drive whose break-away voltage is three times its sliding friction); K_p 90 /s, K 14 V per rad/s
+    and feed-forwards of 0.6 and 1.5 times the sliding friction each left a larger worst overshoot over
+    the same steps.'
+- id: r8.sim20.settling_max
+  source: §4.1, Eq. (61)
+  quantity: 'simulate_cascade, steps of 1-10 counts at the corners of friction, k_m and inertia at +-20
+    %: longest settling into one count (redesign)'
+  unit: ms
+  kind: upper-bound
+  target: 96
+  ours: 40.3
+  tolerance:
+    abs: 0
+  regression:
+    abs: 1.0
+  status: meets
+  evidence: companion
+- id: r8.sim20.overshoot_max
+  source: §4.1, Eq. (62)
+  quantity: 'simulate_cascade, steps of 1-10 counts at the corners of friction, k_m and inertia at +-20
+    %: largest overshoot past the target (redesign)'
+  unit: counts
+  kind: upper-bound
+  target: 1.0
+  ours: 1.0
   tolerance:
     abs: 0
   regression:

@@ -136,21 +136,28 @@ def drive_for(load_inertia: float, params: DriveParameters | None = None) -> Dri
     return Drive(identified_parameters() if params is None else params, load_inertia)
 
 
+def scaled_drive(inertia: float, friction: float = 1.0, k_m: float = 1.0) -> Drive:
+    """The drive with load ``inertia`` [kg m²], its friction (dry, stiction, viscous, together)
+    and ``k_m`` of Table 5.1 scaled by the factors given."""
+    p = identified_parameters()
+    p = replace(p, k_m=p.k_m * k_m, B_M=p.B_M * friction, B_T=p.B_T * friction,
+                tau_M_dry=p.tau_M_dry * friction, tau_T_dry=p.tau_T_dry * friction,
+                tau_M_stic=p.tau_M_stic * friction, tau_D_stic=p.tau_D_stic * friction)
+    return Drive(p, inertia)
+
+
 def random_drive(joint: int, rng: np.random.Generator, spread: float = 0.0) -> Drive:
     """A drive for ``joint`` as the robustness checks draw it: the inertia uniform over the
-    joint's first-octant range (:func:`joint_inertia_range`); with ``spread``, the friction
-    (dry, stiction, viscous, together) and ``k_m`` of Table 5.1 each scaled by a factor uniform
-    in ``[1 - spread, 1 + spread]``."""
+    joint's first-octant range (:func:`joint_inertia_range`); with ``spread``, the friction and
+    ``k_m`` (:func:`scaled_drive`) each scaled by a factor uniform in
+    ``[1 - spread, 1 + spread]``."""
     if not 0 <= spread < 1:
         raise ValueError(f"spread must be in [0, 1), got {spread!r}")
-    p = identified_parameters()
     inertia = rng.uniform(*joint_inertia_range(joint))
-    if spread:
-        friction, k_m = rng.uniform(1 - spread, 1 + spread, size=2)
-        p = replace(p, k_m=p.k_m * k_m, B_M=p.B_M * friction, B_T=p.B_T * friction,
-                    tau_M_dry=p.tau_M_dry * friction, tau_T_dry=p.tau_T_dry * friction,
-                    tau_M_stic=p.tau_M_stic * friction, tau_D_stic=p.tau_D_stic * friction)
-    return Drive(p, inertia)
+    if not spread:
+        return drive_for(inertia)
+    friction, k_m = rng.uniform(1 - spread, 1 + spread, size=2)
+    return scaled_drive(inertia, friction, k_m)
 
 
 def velocity_open_loop(design: Design, drive: Drive, delay: float = COMPUTE_DELAY

@@ -1,6 +1,7 @@
 """The controller redesign of Chapter 8: its coefficients in the firmware are generated from the
 design, and the design meets §4.1.1 in the linear model over every joint's inertia range."""
 
+import dataclasses
 import math
 
 import control as ct
@@ -8,6 +9,7 @@ import pytest
 
 from mbotlib import control, redesign
 from mbotlib.controller import firmware
+from mbotlib.drive import identified_parameters
 
 
 def test_firmware_gains_are_generated_from_the_design():
@@ -31,8 +33,8 @@ def test_thesis_integers_are_the_printed_coefficients():
     fixed = redesign.fixed_point(redesign.thesis_design())
     assert (fixed.inner_gain_fixed, fixed.delta_shift, fixed.zero_complement_q16,
             fixed.pole_complement_q23, fixed.outer_gain_q16, fixed.low_pass_shift,
-            fixed.average_shift) == \
-        (675, 0, 3139, 40265, 47085, 1, 2)
+            fixed.average_shift, fixed.friction_q11) == \
+        (675, 0, 3139, 40265, 47085, 1, 2, 0)
 
 
 def test_fixed_point_realizes_the_design():
@@ -67,17 +69,53 @@ def test_sampled_drive_is_the_zoh_drive_without_delay():
 @pytest.mark.parametrize("joint", range(1, 7))
 def test_linear_design_meets_the_requirements_over_the_inertia_range(joint):
     """§4.1.1 (Eq. (53)-(63)) in the sampled linear model with the 200 µs delay and the
-    estimate: velocity loop rise <= 4.8 ms, overshoot <= 20 %, settling <= 24 ms; position
-    loop rise <= 19.2 ms, settling <= 96 ms, no overshoot (zeta = 1); margins >= 6 dB, 45 deg."""
+    estimate: velocity loop rise <= 4.8 ms, overshoot <= 20 %, settling (into 1 %, Eq. (58))
+    <= 24 ms; position loop rise <= 19.2 ms, settling <= 96 ms, no overshoot (zeta = 1); margins
+    >= 6 dB, 45 deg."""
     d = redesign.design()
     for inertia in redesign.joint_inertia_range(joint):
         drive = redesign.drive_for(inertia)
         inner = control.step_metrics(redesign.velocity_closed_loop(d, drive)[1, 0], 0.3,
-                                     yfinal=1.0)
-        outer = control.step_metrics(redesign.position_closed_loop(d, drive), 0.5, yfinal=1.0)
+                                     yfinal=1.0, settling=redesign.SETTLING_FRACTION)
+        outer = control.step_metrics(redesign.position_closed_loop(d, drive), 0.5, yfinal=1.0,
+                                     settling=redesign.SETTLING_FRACTION)
         assert inner.rise_time <= 4.8e-3 and inner.overshoot <= 20 and inner.settling_time <= 24e-3
         assert outer.rise_time <= 19.2e-3 and outer.settling_time <= 96e-3
         assert outer.overshoot < 1.0
         for loop in (redesign.velocity_open_loop(d, drive), redesign.position_open_loop(d, drive)):
             m = redesign.margins(loop)
             assert m.gain_db >= 6 and m.phase_deg >= 45 and math.isfinite(m.delay_ms)
+
+
+def test_friction_feedforward_is_the_breakaway_voltage_less_one_count_of_command():
+    """V_f from Appendix A: 95 mA (A.7) through R_a, less K K_p q; its firmware integer in Q11."""
+    d = redesign.design()
+    p = identified_parameters()
+    count = 2 * math.pi / 2**redesign.SENSOR_BITS
+    assert redesign.breakaway_voltage() == pytest.approx(0.095 * p.R_a, rel=1e-3)
+    assert d.friction_voltage == pytest.approx(
+        redesign.breakaway_voltage() - d.gain * d.position_gain * count)
+    volts_per_lsb = 5.0 / redesign.DAC_MID_SCALE / 2048
+    assert redesign.fixed_point(d).friction_q11 * volts_per_lsb == pytest.approx(
+        d.friction_voltage, abs=volts_per_lsb)
+
+
+def test_feedforward_takes_the_wait_for_breakaway_out_of_a_small_step():
+    """simulate_cascade with stiction: without V_f a 3-count step waits for the integrator to
+    reach the break-away voltage (beyond the 96 ms of Eq. (61)); with it, it settles at once."""
+    d = redesign.design()
+    without = dataclasses.replace(d, friction_voltage=0.0)
+    settling = {}
+    for name, design in (("with", d), ("without", without)):
+        found = []
+        for inertia in redesign.joint_inertia_range(2):
+            for counts in (3, -3):
+                time, error = redesign.simulated_step(design, redesign.drive_for(inertia),
+                                                      counts, 0.2, duration=0.4)
+                overshoot, settle = redesign.overshoot_and_settling(time, error, counts)
+                found.append(float(settle[0]))
+                if name == "with":
+                    assert overshoot[0] <= redesign.OVERSHOOT_LIMIT
+        settling[name] = max(found)
+    assert settling["with"] <= 0.02
+    assert settling["without"] > 0.096

@@ -12,31 +12,12 @@ import pytest
 
 from mbotlib import claims, redesign
 from mbotlib.controller import fil
-from mbotlib.kinematics import mbot
 
 PAIRS = 5
 SMALL = 5
-#: Simulated [s]: the longest step (90 deg, profiled at 3.5 rad/s and 15 rad/s^2: 0.68 s), its
-#: settling, and the second of rest that is measured; small steps are profiled within 0.15 s.
-DURATION = {"pair": 1.8, "small": 1.3}
-#: The overshoot the redesign is held to [counts]: the requirement is redesign.OVERSHOOT_LIMIT
-#: (one count); at the end of a profiled move a joint can pass the target by up to 1.11 counts.
-OVERSHOOT_BOUND = 1.15
-
-
-def random_step(kind: str, seed: int) -> tuple[np.ndarray, np.ndarray, list]:
-    """A start and a target pose [deg] and the six drives: for ``"pair"`` both uniform over the
-    octant; for ``"small"`` the target 0.02 to 3 deg from the start, per joint, either way."""
-    rng = np.random.default_rng(seed)
-    kin = mbot()
-    lower, upper = np.degrees(kin.lower), np.degrees(kin.upper)
-    start = np.round(rng.uniform(lower, upper), 3)
-    if kind == "pair":
-        target = np.round(rng.uniform(lower, upper), 3)
-    else:
-        offset = rng.choice([-1.0, 1.0], 6) * 10 ** rng.uniform(-1.7, 0.5, 6)
-        target = np.round(np.clip(start + offset, lower, upper), 3)
-    return start, target, [redesign.random_drive(j, rng) for j in range(1, 7)]
+#: The overshoot the redesign is held to [counts]: the requirement, one count, and the tenth of
+#: a count by which a joint can pass it at the end of a profiled move (Chapter 8).
+OVERSHOOT_BOUND = redesign.OVERSHOOT_LIMIT + 0.15
 
 
 CASES = [("pair", seed) for seed in range(PAIRS)] + [("small", 100 + s) for s in range(SMALL)]
@@ -44,8 +25,8 @@ CASES = [("pair", seed) for seed in range(PAIRS)] + [("small", 100 + s) for s in
 
 @pytest.mark.parametrize(("kind", "seed"), CASES)
 def test_random_step_meets_the_targets_and_section_4_1(kind, seed):
-    start, target, drives = random_step(kind, seed)
-    result = fil.step_settling(start, target, duration=DURATION[kind], window=1.0,
+    start, target, drives = fil.random_step(kind, np.random.default_rng(seed))
+    result = fil.step_settling(start, target, duration=fil.RANDOM_STEP_DURATION[kind], window=1.0,
                                drives=drives)
     settling_limit = claims.get("ch4.req.settling_outer").ours * 1e-3  # Eq. (61)
     assert np.abs(result.final_error).max() <= 1.0, result.final_error
@@ -56,6 +37,6 @@ def test_random_step_meets_the_targets_and_section_4_1(kind, seed):
 
 def test_thesis_controller_hunts_on_the_same_step():
     """The check can fail: the thesis's D1/D2 does not settle (the limit cycle of Chapter 6)."""
-    result = fil.step_settling(np.zeros(6), [30, 20, 20, 45, 45, 45], duration=DURATION["pair"],
-                               controller="thesis")
+    result = fil.step_settling(np.zeros(6), [30, 20, 20, 45, 45, 45],
+                               duration=fil.RANDOM_STEP_DURATION["pair"], controller="thesis")
     assert result.peak_to_peak.min() > 2.0

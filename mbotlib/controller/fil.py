@@ -359,6 +359,44 @@ def step_settling(start_deg: ArrayLike, target_deg: ArrayLike, duration: float =
                         time, error)
 
 
+def step_settlings(steps: Sequence[tuple[ArrayLike, ArrayLike, Sequence[Drive] | None, str]],
+                   duration: float = 4.0, workers: int = 2) -> list[StepSettling]:
+    """:func:`step_settling` of each ``(start_deg, target_deg, drives, controller)``, ``workers``
+    harness processes at a time (each run is a process of its own, deterministic)."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(workers) as pool:
+        return list(pool.map(lambda s: step_settling(s[0], s[1], duration, controller=s[3],
+                                                     drives=s[2]), steps))
+
+
+#: Simulated time for a :func:`random_step` of each kind [s]: the longest profiled move (90 deg at
+#: 3.5 rad/s and 15 rad/s^2: 0.68 s; small steps within 0.15 s), its settling, and the second of
+#: rest that the peak-to-peak is measured over.
+RANDOM_STEP_DURATION = {"pair": 1.8, "small": 1.3}
+
+
+def random_step(kind: str, rng: np.random.Generator
+                ) -> tuple[Array, Array, list[Drive]]:
+    """A start and a target pose [deg] (three decimals, as sent) and six drives, for
+    :func:`step_settling`: for ``"pair"`` both uniform over the first octant; for ``"small"``
+    the target 0.02 to 3 deg from the start, per joint, either way (within the octant); each
+    drive's inertia uniform over its joint's range (:func:`mbotlib.redesign.random_drive`)."""
+    from ..kinematics import mbot
+
+    kin = mbot()
+    lower, upper = np.degrees(kin.lower), np.degrees(kin.upper)
+    start = np.round(rng.uniform(lower, upper), 3)
+    if kind == "pair":
+        target = np.round(rng.uniform(lower, upper), 3)
+    elif kind == "small":
+        offset = rng.choice([-1.0, 1.0], 6) * np.power(10.0, rng.uniform(-1.7, 0.5, 6))
+        target = np.round(np.clip(start + offset, lower, upper), 3)
+    else:
+        raise ValueError(f"kind must be 'pair' or 'small', got {kind!r}")
+    return start, target, [redesign.random_drive(j, rng) for j in range(1, 7)]
+
+
 @dataclass(frozen=True)
 class Tracking:
     """Joint 1 following the Fig. 6.8 LSPB on the firmware in the loop: the sampling instants from
