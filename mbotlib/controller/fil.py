@@ -223,9 +223,12 @@ class FilResponse:
     codes: NDArray[np.int64]   # the DAC code the tick wrote for it
 
 
-def fil_response(trace: Trace, joint: int = 1) -> FilResponse:
+def fil_response(trace: Trace, joint: int = 1, model_timing: bool = True) -> FilResponse:
     """Cut the joint's run out of a harness trace: time 0 is the sampling instant of the joint's
-    first outer-loop tick after the stream started (probe PC1)."""
+    first outer-loop tick after the stream started (probe PC1).  ``model_timing`` checks that
+    each sensor frame is read within the plant step of its sampling instant, as
+    :func:`firmware_loop` models it (whether it is depends on the phase of the ticks against the
+    harness's 10 µs plant grid, which the boot code's length sets)."""
     j = joint - 1
     rises = trace.stream[trace.stream[:, 1] == 1, 0]
     if rises.size == 0:
@@ -243,7 +246,7 @@ def fil_response(trace: Trace, joint: int = 1) -> FilResponse:
     frames = trace.sensor[(trace.sensor[:, 1] == j) & (trace.sensor[:, 0] >= ticks[0])]
     dacs = trace.dac[(trace.dac[:, 1] == j) & (trace.dac[:, 0] >= ticks[0])]
     n = min(frames.shape[0], dacs.shape[0], ticks.size)
-    if np.any(grid(frames[:n, 0]) != grid(ticks[:n])):
+    if model_timing and np.any(grid(frames[:n, 0]) != grid(ticks[:n])):
         raise ValueError(f"joint {joint}'s sensor is read a plant step after the sampling instant")
     delay = float(np.median(grid(dacs[:n, 0]) - grid(frames[:n, 0]))) * PLANT_STEP
     held = trace.sensor[(trace.sensor[:, 1] == j) & (trace.sensor[:, 0] < start)]
@@ -428,7 +431,7 @@ def fig_6_8_tracking(controller: str = "redesign", duration: float = 1.0, points
     run = stream_script_run(t_knots, knots_deg, [start_deg, 0, 0, 0, 0, 0],
                             controller=controller)
     assert run.trace is not None
-    response = fil_response(run.trace, 1)
+    response = fil_response(run.trace, 1, model_timing=False)  # (the plant's angle only)
     reference = stream_reference(response.start_counts, knots_deg, t_knots)
     window = response.time <= reference.time[-1]
     t = response.time[window]
