@@ -132,11 +132,11 @@ results:
     abs: 0.05
   status: misses
   evidence: companion
-  note: '"No overshoot" (zeta = 1) read as at most one sensor count. At the end of a profiled move a joint
-    can arrive fast enough to pass the count nearest its target and stop just beyond one count (the stick-slip
-    of a drive whose break-away voltage is three times its sliding friction); K_p 90 /s, K 14 V per rad/s
-    and feed-forwards of 0.6 and 1.5 times the sliding friction each left a larger worst overshoot over
-    the same steps.'
+  note: '"No overshoot" (zeta = 1) read as at most one sensor count. Arriving at the end of a profiled
+    move, a joint can hover at the boundary between the count nearest its target and the next; each
+    toggle of the reading kicks the command (the estimate and the feed-forward step), and it passes the
+    target by a little more than one count before it rests. Feed-forwards of 0.6 and 1.5 times the sliding
+    friction, K_p 90 /s and K 14 V per rad/s each left a larger worst overshoot over the same steps.'
 - id: r8.sim20.settling_max
   source: §4.1, Eq. (61)
   quantity: 'simulate_cascade, steps of 1-10 counts at the corners of friction, k_m and inertia at +-20
@@ -171,7 +171,7 @@ results:
   unit: rad
   kind: upper-bound
   target: 0.001
-  ours: 0.00069
+  ours: 0.00077
   tolerance:
     abs: 0
   regression:
@@ -184,7 +184,7 @@ results:
   unit: us
   kind: upper-bound
   target: 200
-  ours: 199.12
+  ours: 182.69
   tolerance:
     abs: 0
   regression:
