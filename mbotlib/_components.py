@@ -1,21 +1,36 @@
-"""Vectors as three components with constant folding, for the batched kernels.
+"""Straight-line kernels by tracing, emitted as C (:mod:`mbotlib._codegen`).
 
-A component is an ``(N,)`` array or a Python float.  Constant zeros and ones stay floats, so
-the sparsity of the MDH structure (zero offsets, twists in {0, ±pi/2}, zero centre-of-mass
-coordinates, a base frame that starts as the identity) skips work instead of multiplying by 0
-or 1.  Used by :mod:`mbotlib.kinematics` and :mod:`mbotlib.dynamics`.
+The equations of the kinematics, the dynamics and the inverse kinematics are written once, on
+*components*: a component is a traced :class:`Symbol` or a Python float.  Running them on
+symbols records them as straight-line code.  Constants fold while tracing: zeros and ones stay
+floats, so the sparsity of the MDH structure (twists in {0, ±pi/2}, zero offsets, zero
+centre-of-mass coordinates, a base frame that starts as the identity) skips work instead of
+multiplying by 0 or 1.  The tape keeps signs aside (a negation costs nothing; ``a + (-b)`` is
+recorded as ``a - b``) and records each distinct operation once.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from typing import TypeAlias
 
 import numpy as np
 from numpy.typing import NDArray
 
-Component = NDArray[np.float64] | float
-Vec = tuple[Component, Component, Component]
+Component: TypeAlias = "Symbol | float"
+Vec: TypeAlias = "tuple[Component, Component, Component]"
+
+#: C templates of the operations a tape records; operands are tape references.
+_C_OPERATIONS = {
+    "+": "{0} + {1}", "-": "{0} - {1}", "*": "{0} * {1}", "/": "{0} / {1}",
+    "sqrt": "sqrt({0})", "atan2": "atan2({0}, {1})", "fabs": "fabs({0})",
+    "fmin": "fmin({0}, {1})", "fmax": "fmax({0}, {1})", "gt": "{0} > {1} ? {2} : {3}",
+}
+_PYTHON_OPERATIONS: dict[str, Callable[..., float]] = {
+    "sqrt": math.sqrt, "atan2": math.atan2, "fabs": abs, "fmin": min, "fmax": max,
+    "gt": lambda a, b, then, otherwise: then if a > b else otherwise,
+}
 
 
 def exact(value: float) -> float:
@@ -26,7 +41,7 @@ def exact(value: float) -> float:
     return float(value)
 
 
-def mul(a: Component, b: Component) -> Component:
+def mul(a, b):  # noqa: ANN001, ANN201 - components
     for x, y in ((a, b), (b, a)):
         if isinstance(x, float):
             if x == 0.0:
@@ -38,7 +53,7 @@ def mul(a: Component, b: Component) -> Component:
     return a * b
 
 
-def add(*terms: Component) -> Component:
+def add(*terms):  # noqa: ANN002, ANN201
     kept = [t for t in terms if not (isinstance(t, float) and t == 0.0)]
     if not kept:
         return 0.0
@@ -48,7 +63,7 @@ def add(*terms: Component) -> Component:
     return total
 
 
-def sub(a: Component, b: Component) -> Component:
+def sub(a, b):  # noqa: ANN001, ANN201
     if isinstance(b, float) and b == 0.0:
         return a
     if isinstance(a, float) and a == 0.0:
@@ -65,7 +80,7 @@ def vsub(a: Vec, b: Vec) -> Vec:
     return (sub(a[0], b[0]), sub(a[1], b[1]), sub(a[2], b[2]))
 
 
-def scale(c: Component, v: Vec) -> Vec:
+def scale(c, v: Vec) -> Vec:  # noqa: ANN001
     return (mul(c, v[0]), mul(c, v[1]), mul(c, v[2]))
 
 
@@ -75,41 +90,31 @@ def cross(a: Vec, b: Vec) -> Vec:
             sub(mul(a[0], b[1]), mul(a[1], b[0])))
 
 
-def matvec(rows: Sequence[Sequence[float]], v: Vec) -> Vec:
-    """A constant 3×3 matrix (rows of floats) times ``v``."""
-    return tuple(add(*(mul(row[j], v[j]) for j in range(3))) for row in rows)  # type: ignore[return-value]
+def matvec(rows: Sequence[Sequence[object]], v: Vec) -> Vec:
+    """A 3×3 matrix (rows of components) times ``v``."""
+    return tuple(add(*(mul(row[j], v[j]) for j in range(3))) for row in rows)
 
 
-def dense(c: Component, n: int) -> NDArray[np.float64]:
-    """The component as an ``(n,)`` array."""
-    return np.full(n, c) if isinstance(c, float) else c
+def shifted_cos_sin(ct: Sequence[object], st: Sequence[object], co: Sequence[object],
+                    so: Sequence[object]) -> tuple[list[object], list[object]]:
+    """``cos`` and ``sin`` of ``q_i + offset_i`` from those of ``q_i`` and of the offsets:
+    the angle-sum identities, so an offset of a multiple of pi/2 costs nothing."""
+    return ([sub(mul(co[i], ct[i]), mul(so[i], st[i])) for i in range(len(ct))],
+            [add(mul(co[i], st[i]), mul(so[i], ct[i])) for i in range(len(ct))])
 
 
-# ----------------------------------------------------------------- kernels by tracing
-#
-# Running a component computation once on symbolic inputs records it as straight-line code,
-# with the constant folding above already applied.  The tape keeps signs aside (a negation
-# costs nothing; ``a + (-b)`` is recorded as ``a - b``) and records each distinct product or
-# sum once.  One tape gives two kernels: plain Python on floats for one pose, and numpy on
-# chunks of a batch, each operation writing into a preallocated work row (``ufunc(a, b, out)``),
-# so that a batch of any size allocates nothing per operation and stays in cache.
-
-#: Poses per chunk of a batched kernel (a work row of 16 kB; fastest of 512-4096 measured).
-CHUNK = 2048
-
-_OPS = {"+": "add", "-": "subtract", "*": "multiply"}
-
+# ----------------------------------------------------------------------------- tracing
 
 class _Tape:
     def __init__(self) -> None:
-        self.lines: list[tuple[str, str, str, str]] = []   # (name, op, left, right)
+        self.lines: list[tuple[str, str, tuple[str, ...]]] = []   # (name, op, operands)
         self.memo: dict[tuple[str, ...], str] = {}
 
-    def emit(self, op: str, left: str, right: str) -> str:
-        key = (op, *sorted((left, right))) if op in "+*" else (op, left, right)
+    def emit(self, op: str, *operands: str) -> str:
+        key = (op, *sorted(operands)) if op in "+*" else (op, *operands)
         if key not in self.memo:
             self.memo[key] = f"t{len(self.lines)}"
-            self.lines.append((self.memo[key], op, left, right))
+            self.lines.append((self.memo[key], op, operands))
         return self.memo[key]
 
 
@@ -119,6 +124,11 @@ def _split(value: object) -> tuple[str, bool]:
         return value.name, value.negative
     number = float(value)  # type: ignore[arg-type]
     return repr(abs(number)), number < 0.0
+
+
+def _signed(value: object) -> str:
+    reference, negative = _split(value)
+    return ("-" if negative else "") + reference
 
 
 class Symbol:
@@ -156,118 +166,103 @@ class Symbol:
 
     __rmul__ = __mul__
 
+    def __truediv__(self, other: object) -> Symbol:
+        (a, na), (b, nb) = _split(self), _split(other)
+        return Symbol(self.tape, self.tape.emit("/", a, b), na != nb)
+
+    def __rtruediv__(self, other: object) -> Symbol:
+        (a, na), (b, nb) = _split(other), _split(self)
+        return Symbol(self.tape, self.tape.emit("/", a, b), na != nb)
+
+
+def call(op: str, *arguments: object) -> object:
+    """``op`` (a key of the C operations: ``sqrt``, ``atan2``, ``fabs``, ``fmin``, ``fmax``,
+    ``gt`` = ``a > b ? then : otherwise``) on components; folded when all are constants."""
+    tapes = [a.tape for a in arguments if isinstance(a, Symbol)]
+    if not tapes:
+        return float(_PYTHON_OPERATIONS[op](*arguments))
+    return Symbol(tapes[0], tapes[0].emit(op, *map(_signed, arguments)))
+
+
+def sqrt(x: object) -> object:
+    return call("sqrt", x)
+
+
+def atan2(y: object, x: object) -> object:
+    return call("atan2", y, x)
+
+
+def if_greater(a: object, b: object, then: object, otherwise: object) -> object:
+    """``then`` where ``a > b``, else ``otherwise`` (also where either is NaN)."""
+    return call("gt", a, b, then, otherwise)
+
 
 class Kernel:
-    """A traced computation: :meth:`scalar` on floats, :meth:`batch` on arrays in chunks."""
+    """A traced computation ``(x, p) -> o`` on the inputs ``x`` of one pose and the model
+    parameters ``p``, some of which may have been folded into the tape as constants."""
 
-    def __init__(self, tape: _Tape, n_inputs: int, outputs: list[object]) -> None:
-        self.n_inputs = n_inputs
-        self.outputs = [_split(o) for o in outputs]
-        self.source = _scalar_source(tape, n_inputs, self.outputs)
-        self.scalar = _compile(self.source)
-        array_source, self.n_registers = _array_source(tape, n_inputs, self.outputs)
-        self.array_source = array_source
-        self._array = _compile(array_source)
+    def __init__(self, tape: _Tape, outputs: Sequence[object]) -> None:
+        self.tape = tape
+        self.outputs = [_signed(o) for o in outputs]
 
-    def batch(self, n: int, prepare, outputs: Sequence[NDArray[np.float64]]) -> None:  # noqa: ANN001
-        """Evaluate on ``n`` poses into the ``(n,)`` (possibly strided) ``outputs``.
-
-        ``prepare(start, stop, rows)`` returns the ``n_inputs`` input arrays of poses
-        ``start:stop``; it may compute them into ``rows``, a ``(n_inputs, stop - start)`` work
-        block, or return views of its own data.
-        """
-        size = min(n, CHUNK)
-        work = np.empty((self.n_inputs + self.n_registers, size))
-        for start in range(0, n, size):
-            stop = min(start + size, n)
-            block = work if stop - start == size else work[:, :stop - start]
-            inputs = prepare(start, stop, block[:self.n_inputs])
-            self._array(*inputs, *block[self.n_inputs:], *(o[start:stop] for o in outputs))
+    def c_function(self, name: str) -> str:
+        """The kernel as a C function ``void name(const double *x, const double *p,
+        double *o)``, entries that no output needs left out."""
+        needed = {ref.lstrip("-") for ref in self.outputs}
+        kept = []
+        for entry, op, operands in reversed(self.tape.lines):
+            if entry in needed:
+                kept.append((entry, op, operands))
+                needed.update(ref.lstrip("-") for ref in operands)
+        body = [f"    const double {entry} = "
+                + _C_OPERATIONS[op].format(*map(_c_reference, operands)) + ";"
+                for entry, op, operands in reversed(kept)]
+        body += [f"    o[{k}] = {_c_reference(ref)};" for k, ref in enumerate(self.outputs)]
+        return (f"static void {name}(const double *restrict x, const double *restrict p,\n"
+                f"{' ' * (13 + len(name))}double *restrict o)\n{{\n"
+                + "\n".join(body) + "\n}\n")
 
 
-def _compile(source: str):  # noqa: ANN202
-    namespace: dict[str, object] = {name: getattr(np, name) for name in
-                                    (*_OPS.values(), "negative", "copyto")}
-    exec(compile(source, "<mbotlib kernel>", "exec"), namespace)  # noqa: S102 - generated here
-    return namespace["kernel"]
+def _c_reference(reference: str) -> str:
+    sign, name = ("-", reference[1:]) if reference.startswith("-") else ("", reference)
+    if name[0] in "xp":
+        return f"{sign}{name[0]}[{name[1:]}]"
+    if name[0] == "t":
+        return sign + name
+    number = float(name)
+    if math.isnan(number):
+        return "NAN"
+    return sign + ("INFINITY" if math.isinf(number) else repr(number))
 
 
-def _scalar_source(tape: _Tape, n_inputs: int, outputs: list[tuple[str, bool]]) -> str:
-    body = [f"    {name} = {left} {op} {right}" for name, op, left, right in tape.lines]
-    result = ", ".join(("-" if negative else "") + ref for ref, negative in outputs)
-    return (f"def kernel({', '.join(f'x{i}' for i in range(n_inputs))}):\n" + "\n".join(body)
-            + f"\n    return ({result},)\n")
+def trace(function: Callable[..., Sequence[object]], n_inputs: int,
+          parameters: Sequence[float | None]) -> Kernel:
+    """Record ``function(inputs, parameters) -> sequence of components`` as a :class:`Kernel`.
 
-
-def _array_source(tape: _Tape, n_inputs: int, outputs: list[tuple[str, bool]]
-                  ) -> tuple[str, int]:
-    """The chunk kernel: every tape entry written into a work row (``r*``), reused after the
-    entry's last use, or straight into its output (``o*``) when it is one."""
-    last_use = {ref: index for index, (_, _, *refs) in enumerate(tape.lines) for ref in refs}
-    kept = {ref for ref, _ in outputs}
-    direct = {}
-    for k, (ref, negative) in enumerate(outputs):
-        if ref.startswith("t") and not negative and ref not in direct:
-            direct[ref] = f"o{k}"
-    where: dict[str, str] = {f"x{i}": f"x{i}" for i in range(n_inputs)}
-    free: list[str] = []
-    n_registers = 0
-    body = []
-    for index, (name, op, left, right) in enumerate(tape.lines):
-        operands = [where.get(ref, ref) for ref in (left, right)]
-        for ref in {left, right}:
-            if ref.startswith("t") and ref not in kept and last_use[ref] == index:
-                free.append(where[ref])
-        if name in direct:
-            where[name] = direct[name]
-        elif free:
-            where[name] = free.pop()
-        else:
-            where[name], n_registers = f"r{n_registers}", n_registers + 1
-        body.append(f"    {_OPS[op]}({operands[0]}, {operands[1]}, {where[name]})")
-    for k, (ref, negative) in enumerate(outputs):
-        if direct.get(ref) == f"o{k}":
-            continue
-        if not ref.startswith(("t", "x")):
-            body.append(f"    o{k}.fill({'-' if negative else ''}{ref})")
-        elif negative:
-            body.append(f"    negative({where[ref]}, o{k})")
-        else:
-            body.append(f"    copyto(o{k}, {where[ref]})")
-    registers = [f"r{i}" for i in range(n_registers)]
-    args = [f"x{i}" for i in range(n_inputs)] + registers + [f"o{k}" for k in range(len(outputs))]
-    return f"def kernel({', '.join(args)}):\n" + "\n".join(body or ["    pass"]) + "\n", n_registers
-
-
-def trace(function, n_inputs: int) -> Kernel:  # noqa: ANN001
-    """Record ``function(*inputs) -> sequence of components`` as a :class:`Kernel`."""
+    ``parameters[i]`` is a constant to fold in, or None for one read at run time (``p[i]``).
+    """
     tape = _Tape()
-    outputs = list(function(*(Symbol(tape, f"x{i}") for i in range(n_inputs))))
-    return Kernel(tape, n_inputs, outputs)
+    inputs = [Symbol(tape, f"x{i}") for i in range(n_inputs)]
+    values = [Symbol(tape, f"p{i}") if v is None else v for i, v in enumerate(parameters)]
+    return Kernel(tape, list(function(inputs, values)))
 
 
-def cos_sin_rows(angles: NDArray[np.float64], rows: NDArray[np.float64]) -> None:
-    """``cos`` of ``angles`` ``(k, m)`` into ``rows[:k]``, ``sin`` into ``rows[k:]``, through
-    the tangent half-angle ``t = tan(θ/2)``, ``u = 1 + t²``: ``cos θ = 2/u − 1``,
-    ``sin θ = 2t/u``.  One vectorized ``tan`` instead of numpy's scalar-path ``cos`` and
-    ``sin`` (about twice as fast; errors of a few ulp)."""
-    k = angles.shape[0]
-    cos, sin = rows[:k], rows[k:]
-    np.multiply(angles, 0.5, sin)
-    np.tan(sin, sin)
-    np.multiply(sin, sin, cos)
-    np.add(cos, 1.0, cos)
-    np.divide(sin, cos, sin)
-    np.add(sin, sin, sin)
-    np.divide(2.0, cos, cos)
-    np.subtract(cos, 1.0, cos)
+def folded(values: Sequence[float]) -> list[float | None]:
+    """The parameters a specialised kernel folds in: those that are 0 or ±1."""
+    return [v if v in (0.0, 1.0, -1.0) else None for v in values]
 
 
-def shifted_cos_sin(ct: Sequence[Component], st: Sequence[Component],
-                    offsets: NDArray[np.float64]) -> tuple[list[Component], list[Component]]:
-    """``cos`` and ``sin`` of ``q_i + offset_i`` from those of ``q_i``: the angle-sum identities
-    with the constants folded, so an offset of a multiple of pi/2 costs nothing."""
-    co = [exact(math.cos(o)) for o in offsets]
-    so = [exact(math.sin(o)) for o in offsets]
-    return ([sub(mul(co[i], ct[i]), mul(so[i], st[i])) for i in range(len(offsets))],
-            [add(mul(co[i], st[i]), mul(so[i], ct[i])) for i in range(len(offsets))])
+def compiled(name: str, values: Sequence[float], default: Sequence[float] | None = None
+             ) -> tuple[Callable[..., None], NDArray[np.float64]]:
+    """The compiled kernel ``name`` for a model's parameter ``values``, and the values as the
+    array it reads.  With ``default`` (the thesis model's values), ``name_mbot``, specialised to
+    the constants ``default`` folds, when ``values`` agree there, else ``name_any``."""
+    try:
+        from . import _kernels
+    except ImportError as error:
+        raise ImportError("mbotlib's compiled kernels are not built: run `make kernels` "
+                          "(or `pip install .`)") from error
+    if default is not None:
+        same = all(f is None or v == f for v, f in zip(values, folded(default), strict=True))
+        name += "_mbot" if same else "_any"
+    return getattr(_kernels, name), np.array(values, dtype=np.float64)

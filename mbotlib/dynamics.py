@@ -22,11 +22,10 @@ everything built on it, batched over poses), and a pinocchio model (``pinocchio_
 
 from __future__ import annotations
 
-import math
 import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
-from functools import cache
+from functools import cache, lru_cache
 from typing import Literal
 
 import numpy as np
@@ -35,7 +34,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import _components as _c
 from ._components import Component, Vec
 from .data import load_table, scalar, table_5_1
-from .kinematics import MDHModel, jacobian, joint_vectors, mbot, one_joint_vector
+from .kinematics import MDHModel, jacobian, joint_array, kinematic_parameters, mbot
 from .transforms import rot_x, rot_z
 
 Array = NDArray[np.float64]
@@ -91,18 +90,26 @@ def combine_point_mass(mass: float, com: Array, inertia: Array, point_mass: floa
     return total, centre, inertia + shift(mass, com - centre) + shift(point_mass, point - centre)
 
 
-def _newton_euler(ct: Sequence[Component], st: Sequence[Component], qd: Sequence[Component],
-                  qdd: Sequence[Component], kin: MDHModel, links: LinkInertia,
-                  gravity: bool) -> list[Component]:
-    """Craig's iterative Newton–Euler [13] on components (arrays, floats or traced), with
+def dynamic_parameters(kin: MDHModel, links: LinkInertia, gravity: bool = True) -> list[float]:
+    """The numbers the compiled ``rnea`` reads: :func:`~mbotlib.kinematics.kinematic_parameters`
+    (36), then the masses (6, Table 2.2), centres of mass (18, Table 2.2), inertia tensors
+    (54, row-major, Eq. (35)) and the base acceleration ``-g`` (3; zero without gravity)."""
+    base = [-g if gravity else 0.0 for g in links.gravity]
+    values = [*links.mass, *links.com.ravel(), *links.inertia.ravel(), *base]
+    return kinematic_parameters(kin) + [_c.exact(float(v)) for v in values]
+
+
+def newton_euler_components(x: Sequence[Component], p: Sequence[Component]) -> list[Component]:
+    """Craig's iterative Newton–Euler [13] (§2.8.2) on components: ``(cos q_1..6, sin q_1..6,
+    qd_1..6, qdd_1..6), p -> tau_1..6`` for the :func:`dynamic_parameters` ``p``, with
     ``{}^{i-1}R_i = R_x(alpha_{i-1}) R_z(theta_i)`` applied in closed form."""
-    ct, st = _c.shifted_cos_sin(ct, st, kin.offset)
-    ca = [_c.exact(math.cos(x)) for x in kin.alpha]
-    sa = [_c.exact(math.sin(x)) for x in kin.alpha]
-    offsets = [(float(kin.a[i]), _c.exact(-sa[i] * kin.d[i]), _c.exact(ca[i] * kin.d[i]))
+    ct, st = _c.shifted_cos_sin(x[0:6], x[6:12], p[4:36:6], p[5:36:6])
+    qd, qdd = x[12:18], x[18:24]
+    ca, sa = p[0:36:6], p[1:36:6]
+    offsets = [(p[6 * i + 2], _c.mul(-sa[i], p[6 * i + 3]), _c.mul(ca[i], p[6 * i + 3]))
                for i in range(6)]
-    coms: list[Vec] = [tuple(float(x) for x in c) for c in links.com]  # type: ignore[misc]
-    inertias = [tuple(tuple(float(x) for x in row) for row in m) for m in links.inertia]
+    mass, coms = p[36:42], [tuple(p[42 + 3 * i:45 + 3 * i]) for i in range(6)]
+    inertias = [[p[60 + 9 * i + 3 * r:63 + 9 * i + 3 * r] for r in range(3)] for i in range(6)]
 
     def rotate_back(i: int, v: Vec) -> Vec:
         """``({}^{i-1}R_i)^T v``."""
@@ -120,12 +127,12 @@ def _newton_euler(ct: Sequence[Component], st: Sequence[Component], qd: Sequence
 
     omega: Vec = (0.0, 0.0, 0.0)
     omega_dot: Vec = (0.0, 0.0, 0.0)
-    accel: Vec = tuple(_c.exact(-g) if gravity else 0.0 for g in links.gravity)  # type: ignore[assignment]
+    accel: Vec = (p[114], p[115], p[116])
     forces, moments = [], []
     for i in range(6):
-        p = offsets[i]
+        o = offsets[i]
         # Outward: Craig Eq. (6.45)-(6.47) and (6.50)-(6.52).
-        accel = rotate_back(i, _c.vadd(_c.cross(omega_dot, p), _c.cross(omega, _c.cross(omega, p)),
+        accel = rotate_back(i, _c.vadd(_c.cross(omega_dot, o), _c.cross(omega, _c.cross(omega, o)),
                                        accel))
         w0, w1, w2 = rotate_back(i, omega)
         omega = (w0, w1, _c.add(w2, qd[i]))
@@ -134,7 +141,7 @@ def _newton_euler(ct: Sequence[Component], st: Sequence[Component], qd: Sequence
                      _c.add(wd2, qdd[i]))
         c = coms[i]
         accel_c = _c.vadd(_c.cross(omega_dot, c), _c.cross(omega, _c.cross(omega, c)), accel)
-        forces.append(_c.scale(float(links.mass[i]), accel_c))
+        forces.append(_c.scale(mass[i], accel_c))
         moments.append(_c.vadd(_c.matvec(inertias[i], omega_dot),
                                _c.cross(omega, _c.matvec(inertias[i], omega))))
     # Inward: Craig Eq. (6.51)-(6.53).
@@ -150,11 +157,10 @@ def _newton_euler(ct: Sequence[Component], st: Sequence[Component], qd: Sequence
     return tau
 
 
-@cache
-def _rnea_kernel(kin: MDHModel, links: LinkInertia, gravity: bool) -> _c.Kernel:
-    """Traced kernel ``(cos q_1..6, sin q_1..6, qd_1..6, qdd_1..6) -> tau_1..6``."""
-    return _c.trace(lambda *x: _newton_euler(x[0:6], x[6:12], x[12:18], x[18:24], kin, links,
-                                             gravity), 24)
+@lru_cache(maxsize=64)
+def _compiled_rnea(kin: MDHModel, links: LinkInertia, gravity: bool):  # noqa: ANN202
+    return _c.compiled("rnea", dynamic_parameters(kin, links, gravity),
+                       dynamic_parameters(mbot(), mbot_inertia()))
 
 
 def rnea(q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, kin: MDHModel | None = None,
@@ -165,23 +171,14 @@ def rnea(q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, kin: MDHModel | None = Non
     (broadcast against each other); ``gravity=False`` drops ``G``.  Friction and
     end-effector wrenches are added by :func:`inverse_dynamics`.
     """
-    kernel = _rnea_kernel(kin or mbot(), links or mbot_inertia(), gravity)
-    q1, qd1, qdd1 = (one_joint_vector(x, name) for x, name in ((q, "q"), (qd, "qd"), (qdd, "qdd")))
-    if q1 is not None and qd1 is not None and qdd1 is not None:
-        return np.fromiter(kernel.scalar(*map(math.cos, q1), *map(math.sin, q1), *qd1, *qdd1),
-                           np.float64, 6)
-    checked = [joint_vectors(x, name) for x, name in ((q, "q"), (qd, "qd"), (qdd, "qdd"))]
-    shape = np.broadcast_shapes(*(leading for _, leading in checked))
-    q, qd, qdd = (np.broadcast_to(batch.reshape(leading + (6,)), shape + (6,)).reshape(-1, 6)
-                  for batch, leading in checked)
-    out = np.empty((q.shape[0], 6))
-
-    def prepare(start: int, stop: int, work: Array) -> list[Array]:
-        _c.cos_sin_rows(q[start:stop].T, work[:12])
-        return [*work[:12], *qd[start:stop].T, *qdd[start:stop].T]
-
-    kernel.batch(q.shape[0], prepare, list(out.T))
-    return out.reshape(shape + (6,))
+    kernel, parameters = _compiled_rnea(kin or mbot(), links or mbot_inertia(), gravity)
+    q, qd, qdd = (joint_array(x, name) for x, name in ((q, "q"), (qd, "qd"), (qdd, "qdd")))
+    if not q.shape == qd.shape == qdd.shape:
+        shape = np.broadcast_shapes(q.shape, qd.shape, qdd.shape)
+        q, qd, qdd = (np.ascontiguousarray(np.broadcast_to(x, shape)) for x in (q, qd, qdd))
+    out = np.empty(q.shape)
+    kernel(q, qd, qdd, parameters, out)
+    return out
 
 
 def gravity_torque(q: ArrayLike, kin: MDHModel | None = None,

@@ -18,13 +18,12 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from functools import cache
+from functools import cache, lru_cache
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _components as _c
-from . import _ikine
 from ._components import Component, Vec
 from .data import load_table, scalar
 from .transforms import is_rigid_transform, rot_x, rp_to_trans, trans_inv, wrap_angle
@@ -120,98 +119,88 @@ def joint_vectors(q: ArrayLike, name: str = "q") -> tuple[Array, tuple[int, ...]
     return batch, q.shape[:-1]
 
 
-def one_joint_vector(q: ArrayLike, name: str = "q") -> list[float] | None:
-    """A single joint vector ``(6,)`` as a list of floats (for the scalar kernels), or None
-    for a batch; checked as :func:`joint_vectors` does, with a fast path for float arrays."""
-    if type(q) is np.ndarray and q.shape == (N_JOINTS,) and q.dtype == np.float64:
-        values = q.tolist()
-        if all(map(math.isfinite, values)):
-            return values
-    batch, shape = joint_vectors(q, name)
-    return batch[0].tolist() if shape == () else None
+def joint_array(q: ArrayLike, name: str = "q") -> Array:
+    """``q`` ``(..., 6)`` as the C-contiguous float64 array the compiled kernels take; checked
+    as :func:`joint_vectors` does (a float array's NaN and inf are refused by the kernels)."""
+    if not (type(q) is np.ndarray and q.dtype == np.float64 and q.shape[-1:] == (N_JOINTS,)):
+        batch, shape = joint_vectors(q, name)
+        q = batch.reshape(shape + (N_JOINTS,))
+    return q if q.flags.c_contiguous else np.ascontiguousarray(q)
 
 
-def _frames(ct: Sequence[Component], st: Sequence[Component], model: MDHModel
+def kinematic_parameters(model: MDHModel, tool: bool = False) -> list[float]:
+    """The numbers of ``model`` the compiled kernels read: per joint ``cos alpha_{i-1}``,
+    ``sin alpha_{i-1}``, ``a_{i-1}``, ``d_i``, ``cos offset_i``, ``sin offset_i`` (Table 2.1,
+    Eq. (2)), then with ``tool`` the rotation (row-major) and translation of ``{}^W_T T``."""
+    values = [f(x) for i in range(N_JOINTS) for f, x in (
+        (math.cos, model.alpha[i]), (math.sin, model.alpha[i]), (float, model.a[i]),
+        (float, model.d[i]), (math.cos, model.offset[i]), (math.sin, model.offset[i]))]
+    if tool:
+        values += [*model.tool[:3, :3].ravel(), *model.tool[:3, 3]]
+    return [_c.exact(v) for v in values]
+
+
+def _frames(ct: Sequence[Component], st: Sequence[Component], p: Sequence[Component]
             ) -> tuple[list[Vec], list[Vec], tuple[Vec, Vec, Vec]]:
-    """Frames {1}..{6} along the chain of Eq. (3), as components (floats or traced), from
-    the ``cos`` and ``sin`` of ``q``.
+    """Frames {1}..{6} along the chain of Eq. (3), as components, from the ``cos`` and ``sin``
+    of ``q`` and the :func:`kinematic_parameters` ``p``.
 
     Returns the z axis and origin of every frame and the three columns of ``{}^0R_6``.  The
     columns are updated in place of a 4×4 product: with ``u = cα r1 + sα r2``,
     ``r0' = cθ r0 + sθ u``, ``r1' = cθ u − sθ r0``, ``r2' = cα r2 − sα r1``, and
     ``p' = p + a r0 + d r2'`` (Eq. (2)).
     """
-    ct, st = _c.shifted_cos_sin(ct, st, model.offset)
+    ct, st = _c.shifted_cos_sin(ct, st, p[4:36:6], p[5:36:6])
     r0: Vec = (1.0, 0.0, 0.0)
     r1: Vec = (0.0, 1.0, 0.0)
     r2: Vec = (0.0, 0.0, 1.0)
-    p: Vec = (0.0, 0.0, 0.0)
+    origin: Vec = (0.0, 0.0, 0.0)
     z_axes, origins = [], []
     for i in range(N_JOINTS):
-        ca, sa = _c.exact(math.cos(model.alpha[i])), _c.exact(math.sin(model.alpha[i]))
-        p = _c.vadd(p, _c.scale(float(model.a[i]), r0))
+        ca, sa, a, d = p[6 * i:6 * i + 4]
+        origin = _c.vadd(origin, _c.scale(a, r0))
         u = _c.vadd(_c.scale(ca, r1), _c.scale(sa, r2))
         r2 = _c.vsub(_c.scale(ca, r2), _c.scale(sa, r1))
         r0, r1 = (_c.vadd(_c.scale(ct[i], r0), _c.scale(st[i], u)),
                   _c.vsub(_c.scale(ct[i], u), _c.scale(st[i], r0)))
-        p = _c.vadd(p, _c.scale(float(model.d[i]), r2))
+        origin = _c.vadd(origin, _c.scale(d, r2))
         z_axes.append(r2)
-        origins.append(p)
+        origins.append(origin)
     return z_axes, origins, (r0, r1, r2)
 
 
-@cache
-def _fkine_kernel(model: MDHModel, tool: bool) -> _c.Kernel:
-    """Traced kernel ``(cos q_1..6, sin q_1..6) -> {}^0T_6`` rows 0-2 of Eq. (3), row-major."""
-    rt = [[_c.exact(v) for v in row] for row in model.tool[:3, :3]]
-    tt = [_c.exact(v) for v in model.tool[:3, 3]]
-
-    def components(*cs: Component) -> list[Component]:
-        _, origins, columns = _frames(cs[:N_JOINTS], cs[N_JOINTS:], model)
+def fkine_components(tool: bool):  # noqa: ANN201 - a traced function
+    """``(cos q_1..6, sin q_1..6), p -> {}^0T_6`` of Eq. (3), row-major with its homogeneous
+    row (``{}^0T_T`` with ``tool``, Eq. (1)); ``p`` from :func:`kinematic_parameters`."""
+    def components(x: Sequence[Component], p: Sequence[Component]) -> list[Component]:
+        _, origins, columns = _frames(x[:N_JOINTS], x[N_JOINTS:], p)
         position = origins[-1]
         if tool:
+            rt, tt = p[36:45], p[45:48]
             position = _c.vadd(position, *(_c.scale(tt[j], columns[j]) for j in range(3)))
-            c0, c1, c2 = (_c.vadd(*(_c.scale(rt[j][k], columns[j]) for j in range(3)))
-                          for k in range(3))
-            columns = (c0, c1, c2)
-        return [(*columns, position)[j][i] for i in range(3) for j in range(4)]
+            columns = tuple(_c.vadd(*(_c.scale(rt[3 * j + k], columns[j]) for j in range(3)))
+                            for k in range(3))
+        return [*((*columns, position)[j][i] for i in range(3) for j in range(4)),
+                *_HOMOGENEOUS_ROW]
 
-    return _c.trace(components, 2 * N_JOINTS)
-
-
-@cache
-def _jacobian_kernel(model: MDHModel) -> _c.Kernel:
-    """Traced kernel ``(cos q_1..6, sin q_1..6) -> 36 entries`` of the Jacobian, row-major."""
-    def components(*cs: Component) -> list[Component]:
-        z_axes, origins, _ = _frames(cs[:N_JOINTS], cs[N_JOINTS:], model)
-        columns = [(*_c.cross(z, _c.vsub(origins[-1], p)), *z)
-                   for z, p in zip(z_axes, origins, strict=True)]
-        return [columns[j][i] for i in range(6) for j in range(N_JOINTS)]
-
-    return _c.trace(components, 2 * N_JOINTS)
+    return components
 
 
-def _run(kernel: _c.Kernel, q: ArrayLike, rows: int, cols: int, fill_row: bool) -> Array:
-    """``kernel`` on one joint vector (plain Python) or a batch (in chunks), its outputs
-    arranged as ``(..., rows, cols)``; ``fill_row`` appends the homogeneous row ``[0 0 0 1]``."""
-    one = one_joint_vector(q)
-    if one is not None:
-        values = kernel.scalar(*map(math.cos, one), *map(math.sin, one))
-        if fill_row:
-            return np.fromiter(values + _HOMOGENEOUS_ROW, np.float64, (rows + 1) * cols).reshape(
-                rows + 1, cols)
-        return np.fromiter(values, np.float64, rows * cols).reshape(rows, cols)
-    batch, shape = joint_vectors(q)
-    out = np.empty((batch.shape[0], rows + fill_row, cols))
-    if fill_row:
-        out[:, rows] = _HOMOGENEOUS_ROW
+def jacobian_components(x: Sequence[Component], p: Sequence[Component]) -> list[Component]:
+    """``(cos q_1..6, sin q_1..6), p ->`` the 36 entries of the Jacobian of §2.7, row-major."""
+    z_axes, origins, _ = _frames(x[:N_JOINTS], x[N_JOINTS:], p)
+    columns = [(*_c.cross(z, _c.vsub(origins[-1], o)), *z)
+               for z, o in zip(z_axes, origins, strict=True)]
+    return [columns[j][i] for i in range(6) for j in range(N_JOINTS)]
 
-    def prepare(start: int, stop: int, work: Array) -> Array:
-        _c.cos_sin_rows(batch[start:stop].T, work)
-        return work
 
-    kernel.batch(batch.shape[0], prepare, [out[:, i, j] for i in range(rows) for j in range(cols)])
-    return out.reshape(shape + out.shape[1:])
+@lru_cache(maxsize=64)
+def _compiled_kinematics(name: str, model: MDHModel, tool: bool = False):  # noqa: ANN202
+    """The compiled kernel ``name`` for ``model`` and the parameters it reads."""
+    if name == "ikine":
+        return _c.compiled(name, [model.a3, model.d5])
+    return _c.compiled(name, kinematic_parameters(model, tool),
+                       kinematic_parameters(mbot(), tool))
 
 
 _HOMOGENEOUS_ROW = (0.0, 0.0, 0.0, 1.0)
@@ -223,7 +212,12 @@ def fkine(q: ArrayLike, model: MDHModel | None = None, *, tool: bool = False) ->
     ``q`` ``(6,)`` or ``(N, 6)`` in rad; returns ``(4, 4)`` or ``(N, 4, 4)`` in metres.
     Non-numeric ``q`` raises ``TypeError``; NaN or inf raises ``ValueError``.
     """
-    return _run(_fkine_kernel(model or mbot(), tool), q, 3, 4, True)
+    kernel, parameters = _compiled_kinematics("fkine_tool" if tool else "fkine", model or mbot(),
+                                              tool)
+    q = joint_array(q)
+    out = np.empty(q.shape[:-1] + (4, 4))
+    kernel(q, parameters, out)
+    return out
 
 
 def link_frames(q: ArrayLike, model: MDHModel | None = None) -> Array:
@@ -257,7 +251,11 @@ def jacobian(q: ArrayLike, model: MDHModel | None = None) -> Array:
     Column ``i`` is ``[z_i × (p_6 − p_i); z_i]`` (§2.7).  The tool of §2.2 is a pure
     rotation, so the wrist and tool points coincide.  Returns ``(6, 6)`` or ``(N, 6, 6)``.
     """
-    return _run(_jacobian_kernel(model or mbot()), q, 6, N_JOINTS, False)
+    kernel, parameters = _compiled_kinematics("jacobian", model or mbot())
+    q = joint_array(q)
+    out = np.empty(q.shape[:-1] + (6, N_JOINTS))
+    kernel(q, parameters, out)
+    return out
 
 
 def manipulability(q: ArrayLike, model: MDHModel | None = None) -> Array | float:
@@ -321,14 +319,14 @@ def ikine(pose: ArrayLike, model: MDHModel | None = None, *, tool: bool = False)
     model = model or mbot()
     check_ik_structure(model)
     if type(pose) is np.ndarray and pose.shape == (4, 4) and pose.dtype == np.float64 \
-            and not tool:
-        rows = pose.tolist()
-        if is_rigid_transform(rows, _RIGID_ATOL):    # else the checks below say what is wrong
-            return _ikine.solve_one(rows, model.a3, model.d5)
-    batch, shape = _as_transforms(pose, tool, model)
-    if shape == ():
-        return _ikine.solve_one(batch[0].tolist(), model.a3, model.d5)
-    return _ikine.solve_batch(batch, model.a3, model.d5).reshape(shape + (N_BRANCHES, N_JOINTS))
+            and not tool and is_rigid_transform(pose.tolist(), _RIGID_ATOL):
+        batch, shape = pose, ()                    # else the checks below say what is wrong
+    else:
+        batch, shape = _as_transforms(pose, tool, model)
+    kernel, parameters = _compiled_kinematics("ikine", model)
+    out = np.empty(shape + (N_BRANCHES, N_JOINTS))
+    kernel(np.ascontiguousarray(batch), parameters, out)
+    return out
 
 
 def within_limits(q: ArrayLike, model: MDHModel | None = None,
