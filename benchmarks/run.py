@@ -8,20 +8,14 @@ Pinocchio is called the way a Python user batches it: a loop over poses, each ca
 same result as mbotlib's (the tool pose as a 4×4 array from ``forwardKinematics`` +
 ``updateFramePlacement``, ``computeFrameJacobian``, ``rnea``).  mbotlib is called once on the
 ``(N, 6)`` batch, and on a ``(6,)`` vector for N = 1.  Each figure is the best of several
-repeats, per pose, in microseconds, mbotlib and pinocchio taking turns; a ratio above 1 means
-mbotlib is faster.
-
-The headline column is mbotlib as a user's script gets it: this process only imports it.  The
-second column repeats the run in a fresh process that first calls the opt-in
-``mbotlib.runtime.tune_allocator()`` (a process-wide glibc setting), against that process's
-own pinocchio timings.
+repeats, per pose, in microseconds of CPU time, pinocchio first and then mbotlib, taking
+turns; a ratio above 1 means mbotlib is faster.  This process only imports the two libraries,
+as a user's script does: no process-wide setting.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
-import subprocess
 import sys
 import time
 import timeit
@@ -97,18 +91,11 @@ def best_per_pose(ours, reference, n: int, quick: bool) -> tuple[float, float | 
     number = max(1, int(budget / max(seconds(ours, 1), 1e-7)))
     best_ours, best_ref = np.inf, np.inf
     for _ in range(repeats):
-        best_ours = min(best_ours, seconds(ours, number))
         if reference is not None:
             best_ref = min(best_ref, seconds(reference, number))
+        best_ours = min(best_ours, seconds(ours, number))
     scale = 1e6 / n
     return best_ours * scale, (best_ref * scale if reference is not None else None)
-
-
-def tuned_rows(quick: bool) -> list[dict]:
-    """The same run in a fresh process with the allocator setting."""
-    command = [sys.executable, __file__, "--tuned-child"] + (["--quick"] if quick else [])
-    result = subprocess.run(command, capture_output=True, text=True, check=True)
-    return json.loads(result.stdout)
 
 
 def verdict(row: dict) -> str:
@@ -121,20 +108,17 @@ def verdict(row: dict) -> str:
     return f"{'met' if row['ours'] <= bound else 'MISSED'} (<= {bound:g} us/pose)"
 
 
-def report(plain: list[dict], tuned: list[dict], judge: bool) -> int:
-    print(f"{'task':<19} {'N':>6} {'pinocchio':>10} {'mbotlib':>9} {'ratio':>6}   "
-          f"{'tuned':>9} {'ratio':>6}   target (plain mbotlib)")
-    print(f"{'':<19} {'':>6} {'[us/pose]':>10} {'[us/pose]':>9} {'':>6}   {'[us/pose]':>9}")
+def report(rows: list[dict], judge: bool) -> int:
+    print(f"{'task':<19} {'N':>6} {'pinocchio':>10} {'mbotlib':>9} {'ratio':>6}   target")
+    print(f"{'':<19} {'':>6} {'[us/pose]':>10} {'[us/pose]':>9}")
     missed = []
-    for row, alt in zip(plain, tuned, strict=True):
+    for row in rows:
         ratio = f"{row['pinocchio'] / row['ours']:6.2f}" if row["pinocchio"] else f"{'':>6}"
-        alt_ratio = f"{alt['pinocchio'] / alt['ours']:6.2f}" if alt["pinocchio"] else f"{'':>6}"
         ref = f"{row['pinocchio']:10.3f}" if row["pinocchio"] else f"{'-':>10}"
         target = verdict(row) if judge else ""
         if "MISSED" in target:
             missed.append(f"{row['task']} at N = {row['n']}")
-        print(f"{row['task']:<19} {row['n']:>6} {ref} {row['ours']:9.3f} {ratio}   "
-              f"{alt['ours']:9.3f} {alt_ratio}   {target}")
+        print(f"{row['task']:<19} {row['n']:>6} {ref} {row['ours']:9.3f} {ratio}   {target}")
     if not judge:
         print("quick run: timings are indicative only, targets not judged")
     elif missed:
@@ -148,17 +132,8 @@ def report(plain: list[dict], tuned: list[dict], judge: bool) -> int:
 def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="few repeats, no verdict")
-    parser.add_argument("--tuned-child", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
-    if args.tuned_child:
-        from mbotlib.runtime import tune_allocator
-
-        if not tune_allocator():
-            raise SystemExit("tune_allocator had no effect (not glibc)")
-        json.dump(measure(args.quick), sys.stdout)
-        return 0
-    plain = measure(args.quick)
-    return report(plain, tuned_rows(args.quick), judge=not args.quick)
+    return report(measure(args.quick), judge=not args.quick)
 
 
 if __name__ == "__main__":

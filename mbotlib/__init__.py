@@ -10,7 +10,11 @@ One concept per module:
 * Chapter 3: ``registration``;
 * Chapter 4 and Appendix A: ``identification``, ``drive``, ``control`` (design),
   ``simulation`` (the cascaded loop in time);
-* Chapter 6: ``resolved_rate``; ``runtime`` (an opt-in allocator setting).
+* Chapter 6: ``resolved_rate``.
+
+The forward and inverse kinematics, the Jacobian and the Newton–Euler dynamics run compiled:
+their equations are written once, on traced components (``_components``), and emitted as C
+(``_codegen`` writes ``_kernels.c``; ``setup.py`` builds it).
 
 Two layers sit on top of these and are never imported by them:
 

@@ -11,6 +11,7 @@ recorded as ``a - b``) and records each distinct operation once.
 
 from __future__ import annotations
 
+import importlib
 import math
 from collections.abc import Callable, Sequence
 from typing import TypeAlias
@@ -95,8 +96,8 @@ def matvec(rows: Sequence[Sequence[object]], v: Vec) -> Vec:
     return tuple(add(*(mul(row[j], v[j]) for j in range(3))) for row in rows)
 
 
-def shifted_cos_sin(ct: Sequence[object], st: Sequence[object], co: Sequence[object],
-                    so: Sequence[object]) -> tuple[list[object], list[object]]:
+def shifted_cos_sin(ct: Sequence[Component], st: Sequence[Component], co: Sequence[Component],
+                    so: Sequence[Component]) -> tuple[list[Component], list[Component]]:
     """``cos`` and ``sin`` of ``q_i + offset_i`` from those of ``q_i`` and of the offsets:
     the angle-sum identities, so an offset of a multiple of pi/2 costs nothing."""
     return ([sub(mul(co[i], ct[i]), mul(so[i], st[i])) for i in range(len(ct))],
@@ -175,7 +176,7 @@ class Symbol:
         return Symbol(self.tape, self.tape.emit("/", a, b), na != nb)
 
 
-def call(op: str, *arguments: object) -> object:
+def call(op: str, *arguments: Component) -> Component:
     """``op`` (a key of the C operations: ``sqrt``, ``atan2``, ``fabs``, ``fmin``, ``fmax``,
     ``gt`` = ``a > b ? then : otherwise``) on components; folded when all are constants."""
     tapes = [a.tape for a in arguments if isinstance(a, Symbol)]
@@ -184,15 +185,16 @@ def call(op: str, *arguments: object) -> object:
     return Symbol(tapes[0], tapes[0].emit(op, *map(_signed, arguments)))
 
 
-def sqrt(x: object) -> object:
+def sqrt(x: Component) -> Component:
     return call("sqrt", x)
 
 
-def atan2(y: object, x: object) -> object:
+def atan2(y: Component, x: Component) -> Component:
     return call("atan2", y, x)
 
 
-def if_greater(a: object, b: object, then: object, otherwise: object) -> object:
+def if_greater(a: Component, b: Component, then: Component, otherwise: Component
+               ) -> Component:
     """``then`` where ``a > b``, else ``otherwise`` (also where either is NaN)."""
     return call("gt", a, b, then, otherwise)
 
@@ -258,11 +260,11 @@ def compiled(name: str, values: Sequence[float], default: Sequence[float] | None
     array it reads.  With ``default`` (the thesis model's values), ``name_mbot``, specialised to
     the constants ``default`` folds, when ``values`` agree there, else ``name_any``."""
     try:
-        from . import _kernels
+        kernels = importlib.import_module("mbotlib._kernels")
     except ImportError as error:
         raise ImportError("mbotlib's compiled kernels are not built: run `make kernels` "
                           "(or `pip install .`)") from error
     if default is not None:
         same = all(f is None or v == f for v, f in zip(values, folded(default), strict=True))
         name += "_mbot" if same else "_any"
-    return getattr(_kernels, name), np.array(values, dtype=np.float64)
+    return getattr(kernels, name), np.array(values, dtype=np.float64)

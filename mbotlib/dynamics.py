@@ -108,7 +108,8 @@ def newton_euler_components(x: Sequence[Component], p: Sequence[Component]) -> l
     ca, sa = p[0:36:6], p[1:36:6]
     offsets = [(p[6 * i + 2], _c.mul(-sa[i], p[6 * i + 3]), _c.mul(ca[i], p[6 * i + 3]))
                for i in range(6)]
-    mass, coms = p[36:42], [tuple(p[42 + 3 * i:45 + 3 * i]) for i in range(6)]
+    mass = p[36:42]
+    coms: list[Vec] = [(p[42 + 3 * i], p[43 + 3 * i], p[44 + 3 * i]) for i in range(6)]
     inertias = [[p[60 + 9 * i + 3 * r:63 + 9 * i + 3 * r] for r in range(3)] for i in range(6)]
 
     def rotate_back(i: int, v: Vec) -> Vec:

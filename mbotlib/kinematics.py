@@ -178,8 +178,9 @@ def fkine_components(tool: bool):  # noqa: ANN201 - a traced function
         if tool:
             rt, tt = p[36:45], p[45:48]
             position = _c.vadd(position, *(_c.scale(tt[j], columns[j]) for j in range(3)))
-            columns = tuple(_c.vadd(*(_c.scale(rt[3 * j + k], columns[j]) for j in range(3)))
-                            for k in range(3))
+            c0, c1, c2 = (_c.vadd(*(_c.scale(rt[3 * j + k], columns[j]) for j in range(3)))
+                          for k in range(3))
+            columns = (c0, c1, c2)
         return [*((*columns, position)[j][i] for i in range(3) for j in range(4)),
                 *_HOMOGENEOUS_ROW]
 
@@ -318,9 +319,10 @@ def ikine(pose: ArrayLike, model: MDHModel | None = None, *, tool: bool = False)
     """
     model = model or mbot()
     check_ik_structure(model)
+    shape: tuple[int, ...] = ()
     if type(pose) is np.ndarray and pose.shape == (4, 4) and pose.dtype == np.float64 \
             and not tool and is_rigid_transform(pose.tolist(), _RIGID_ATOL):
-        batch, shape = pose, ()                    # else the checks below say what is wrong
+        batch = pose                               # else the checks below say what is wrong
     else:
         batch, shape = _as_transforms(pose, tool, model)
     kernel, parameters = _compiled_kinematics("ikine", model)

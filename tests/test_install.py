@@ -14,7 +14,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 #: What a source distribution of mbotlib holds.
-SOURCES = ("pyproject.toml", "README.md", "LICENSE", "mbotlib", "data")
+SOURCES = ("pyproject.toml", "setup.py", "README.md", "LICENSE", "mbotlib", "data")
 
 
 @pytest.fixture(scope="module")
