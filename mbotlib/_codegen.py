@@ -50,6 +50,7 @@ def _kernels() -> list[tuple[str, str, _c.Kernel, int]]:
             out.append((name + suffix, driver,
                         _c.trace(function, n_inputs, pattern), len(values)))  # type: ignore[arg-type]
     out.append(("ikine", _POSES, _c.trace(_ikine.ikine_components, 16, [None, None]), 2))
+    out.append(("rigidity", _POSES, _c.trace(_ikine.rigidity_components, 16, [None]), 1))
     return out
 
 

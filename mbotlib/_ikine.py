@@ -18,6 +18,7 @@ from collections.abc import Sequence
 
 from . import _components as _c
 from ._components import Component
+from .transforms import rigid_residuals
 
 N_BRANCHES, N_JOINTS = 8, 6
 SINGULAR = 1e-10
@@ -103,3 +104,15 @@ def ikine_components(r: Sequence[Component], p: Sequence[Component]) -> list[Com
                 column = N_JOINTS * (branch + i2)
                 out[column:column + N_JOINTS] = (*angles, a4, a5, t6)
     return out
+
+
+def rigidity_components(r: Sequence[Component], p: Sequence[Component]) -> list[Component]:
+    """What :func:`mbotlib.transforms.is_rigid_transform` tells of the pose ``r`` (row-major,
+    16 entries) with the tolerance ``p = (atol,)``, as a code: 0 rigid, 1 a finite matrix that
+    is not, 2 NaN or inf (the sum of the residuals and the translation is then not finite)."""
+    residuals, translation = rigid_residuals([r[0:4], r[4:8], r[8:12], r[12:16]])
+    largest = _c.call("fabs", residuals[0])
+    for residual in residuals[1:]:
+        largest = _c.call("fmax", largest, _c.call("fabs", residual))
+    total = _c.call("fabs", _c.add(*residuals) + translation)
+    return [_c.if_greater(math.inf, total, _c.if_greater(largest, p[0], 1.0, 0.0), 2.0)]

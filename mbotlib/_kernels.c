@@ -3274,6 +3274,98 @@ static void k_ikine(const double *restrict x, const double *restrict p,
     o[47] = t136;
 }
 
+static void k_rigidity(const double *restrict x, const double *restrict p,
+                       double *restrict o)
+{
+    const double t0 = x[0] * x[0];
+    const double t1 = x[4] * x[4];
+    const double t2 = t0 + t1;
+    const double t3 = x[8] * x[8];
+    const double t4 = t2 + t3;
+    const double t5 = t4 - 1.0;
+    const double t6 = x[1] * x[1];
+    const double t7 = x[5] * x[5];
+    const double t8 = t6 + t7;
+    const double t9 = x[9] * x[9];
+    const double t10 = t8 + t9;
+    const double t11 = t10 - 1.0;
+    const double t12 = x[2] * x[2];
+    const double t13 = x[6] * x[6];
+    const double t14 = t12 + t13;
+    const double t15 = x[10] * x[10];
+    const double t16 = t14 + t15;
+    const double t17 = t16 - 1.0;
+    const double t18 = x[0] * x[1];
+    const double t19 = x[4] * x[5];
+    const double t20 = t18 + t19;
+    const double t21 = x[8] * x[9];
+    const double t22 = t20 + t21;
+    const double t23 = x[0] * x[2];
+    const double t24 = x[4] * x[6];
+    const double t25 = t23 + t24;
+    const double t26 = x[8] * x[10];
+    const double t27 = t25 + t26;
+    const double t28 = x[1] * x[2];
+    const double t29 = x[5] * x[6];
+    const double t30 = t28 + t29;
+    const double t31 = x[9] * x[10];
+    const double t32 = t30 + t31;
+    const double t33 = x[5] * x[10];
+    const double t34 = x[6] * x[9];
+    const double t35 = t33 - t34;
+    const double t36 = x[0] * t35;
+    const double t37 = x[4] * x[10];
+    const double t38 = x[6] * x[8];
+    const double t39 = t37 - t38;
+    const double t40 = x[1] * t39;
+    const double t41 = t36 - t40;
+    const double t42 = x[4] * x[9];
+    const double t43 = x[5] * x[8];
+    const double t44 = t42 - t43;
+    const double t45 = x[2] * t44;
+    const double t46 = t41 + t45;
+    const double t47 = t46 - 1.0;
+    const double t48 = x[15] - 1.0;
+    const double t49 = x[3] + x[7];
+    const double t50 = t49 + x[11];
+    const double t51 = fabs(t5);
+    const double t52 = fabs(t11);
+    const double t53 = fmax(t51, t52);
+    const double t54 = fabs(t17);
+    const double t55 = fmax(t53, t54);
+    const double t56 = fabs(t22);
+    const double t57 = fmax(t55, t56);
+    const double t58 = fabs(t27);
+    const double t59 = fmax(t57, t58);
+    const double t60 = fabs(t32);
+    const double t61 = fmax(t59, t60);
+    const double t62 = fabs(t47);
+    const double t63 = fmax(t61, t62);
+    const double t64 = fabs(x[12]);
+    const double t65 = fmax(t63, t64);
+    const double t66 = fabs(x[13]);
+    const double t67 = fmax(t65, t66);
+    const double t68 = fabs(x[14]);
+    const double t69 = fmax(t67, t68);
+    const double t70 = fabs(t48);
+    const double t71 = fmax(t69, t70);
+    const double t72 = t5 + t11;
+    const double t73 = t72 + t17;
+    const double t74 = t73 + t22;
+    const double t75 = t74 + t27;
+    const double t76 = t75 + t32;
+    const double t77 = t76 + t47;
+    const double t78 = t77 + x[12];
+    const double t79 = t78 + x[13];
+    const double t80 = t79 + x[14];
+    const double t81 = t80 + t48;
+    const double t82 = t81 + t50;
+    const double t83 = fabs(t82);
+    const double t84 = t71 > p[0] ? 1.0 : 0.0;
+    const double t85 = INFINITY > t83 ? t84 : 2.0;
+    o[0] = t85;
+}
+
 enum driver { JOINTS, DYNAMICS, POSES };
 static const char *const input_names[] = {"q", "qd", "qdd"};
 
@@ -3398,6 +3490,11 @@ static PyObject *py_ikine(PyObject *self, PyObject *const *args, Py_ssize_t n)
     return run(args, n, k_ikine, POSES, 2, 48);
 }
 
+static PyObject *py_rigidity(PyObject *self, PyObject *const *args, Py_ssize_t n)
+{
+    return run(args, n, k_rigidity, POSES, 1, 1);
+}
+
 static PyMethodDef methods[] = {
     {"fkine_mbot", (PyCFunction)(void (*)(void))py_fkine_mbot, METH_FASTCALL,
      "fkine_mbot(q, parameters, out)"},
@@ -3417,6 +3514,8 @@ static PyMethodDef methods[] = {
      "rnea_any(q, qd, qdd, parameters, out)"},
     {"ikine", (PyCFunction)(void (*)(void))py_ikine, METH_FASTCALL,
      "ikine(poses, parameters, out)"},
+    {"rigidity", (PyCFunction)(void (*)(void))py_rigidity, METH_FASTCALL,
+     "rigidity(poses, parameters, out)"},
     {NULL, NULL, 0, NULL}
 };
 
@@ -3426,7 +3525,7 @@ static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_kernels",
 PyMODINIT_FUNC PyInit__kernels(void)
 {
     PyObject *m = PyModule_Create(&module);
-    if (m != NULL && PyModule_AddStringConstant(m, "DIGEST", "e5e08025ac05e47e") < 0)
+    if (m != NULL && PyModule_AddStringConstant(m, "DIGEST", "2f2538c89647ea83") < 0)
         Py_CLEAR(m);
     return m;
 }

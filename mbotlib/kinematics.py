@@ -26,7 +26,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import _components as _c
 from ._components import Component, Vec
 from .data import load_table, scalar
-from .transforms import is_rigid_transform, rot_x, rp_to_trans, trans_inv, wrap_angle
+from .transforms import rot_x, rp_to_trans, trans_inv, wrap_angle
 
 Array = NDArray[np.float64]
 N_JOINTS = 6
@@ -198,8 +198,8 @@ def jacobian_components(x: Sequence[Component], p: Sequence[Component]) -> list[
 @lru_cache(maxsize=64)
 def _compiled_kinematics(name: str, model: MDHModel, tool: bool = False):  # noqa: ANN202
     """The compiled kernel ``name`` for ``model`` and the parameters it reads."""
-    if name == "ikine":
-        return _c.compiled(name, [model.a3, model.d5])
+    if name in ("ikine", "rigidity"):
+        return _c.compiled(name, [model.a3, model.d5] if name == "ikine" else [_RIGID_ATOL])
     return _c.compiled(name, kinematic_parameters(model, tool),
                        kinematic_parameters(mbot(), tool))
 
@@ -292,15 +292,18 @@ def _as_transforms(pose: ArrayLike, tool: bool, model: MDHModel) -> tuple[Array,
         raise TypeError(f"pose must hold numbers, got {pose.dtype} values")
     if pose.shape[-2:] != (4, 4):
         raise ValueError(f"pose must have shape (4, 4) or (N, 4, 4), got {pose.shape}")
-    batch = pose.reshape(-1, 4, 4).astype(float, copy=False)
-    if not np.isfinite(batch).all():
-        raise ValueError("pose contains NaN or inf")
-    bad = np.flatnonzero(~is_rigid_transform(batch, _RIGID_ATOL))
-    if bad.size:
+    batch = np.ascontiguousarray(pose.reshape(-1, 4, 4), dtype=np.float64)
+    kernel, parameters = _compiled_kinematics("rigidity", model)
+    codes = np.empty(batch.shape[0])       # 0 rigid, 1 not rigid, 2 NaN or inf
+    kernel(batch, parameters, codes)
+    if np.count_nonzero(codes):
+        if (codes == 2.0).any():
+            raise ValueError("pose contains NaN or inf")
+        bad = np.flatnonzero(codes)
         raise ValueError(f"pose(s) {bad[:10].tolist()} are not rigid transforms "
                          "(rotation part not orthonormal with det +1, or bottom row not 0 0 0 1)")
     if tool:
-        batch = batch @ trans_inv(model.tool)
+        batch = np.ascontiguousarray(batch @ trans_inv(model.tool))
     return batch, pose.shape[:-2]
 
 
@@ -319,15 +322,10 @@ def ikine(pose: ArrayLike, model: MDHModel | None = None, *, tool: bool = False)
     """
     model = model or mbot()
     check_ik_structure(model)
-    shape: tuple[int, ...] = ()
-    if type(pose) is np.ndarray and pose.shape == (4, 4) and pose.dtype == np.float64 \
-            and not tool and is_rigid_transform(pose.tolist(), _RIGID_ATOL):
-        batch = pose                               # else the checks below say what is wrong
-    else:
-        batch, shape = _as_transforms(pose, tool, model)
+    batch, shape = _as_transforms(pose, tool, model)
     kernel, parameters = _compiled_kinematics("ikine", model)
     out = np.empty(shape + (N_BRANCHES, N_JOINTS))
-    kernel(np.ascontiguousarray(batch), parameters, out)
+    kernel(batch, parameters, out)
     return out
 
 

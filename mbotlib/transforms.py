@@ -72,17 +72,24 @@ def is_rigid_transform(transform: ArrayLike, atol: float = 1e-9) -> NDArray[np.b
     return bool(_rigid(transform, atol, lambda r: max(map(abs, r))))
 
 
+def rigid_residuals(m):  # noqa: ANN001, ANN201 - floats, arrays or traced components
+    """The residuals of a rigid transform's entries ``m[i][j]``: columns of unit length and
+    orthogonal, determinant 1, bottom row ``[0 0 0 1]`` (all zero for a rigid transform), and
+    the sum of the translation."""
+    (r00, r01, r02, x), (r10, r11, r12, y), (r20, r21, r22, z), (b0, b1, b2, b3) = m
+    return (r00 * r00 + r10 * r10 + r20 * r20 - 1.0, r01 * r01 + r11 * r11 + r21 * r21 - 1.0,
+            r02 * r02 + r12 * r12 + r22 * r22 - 1.0, r00 * r01 + r10 * r11 + r20 * r21,
+            r00 * r02 + r10 * r12 + r20 * r22, r01 * r02 + r11 * r12 + r21 * r22,
+            r00 * (r11 * r22 - r12 * r21) - r01 * (r10 * r22 - r12 * r20)
+            + r02 * (r10 * r21 - r11 * r20) - 1.0, b0, b1, b2, b3 - 1.0), x + y + z
+
+
 def _rigid(m, atol: float, largest) -> NDArray[np.bool_] | bool:  # noqa: ANN001
     """:func:`is_rigid_transform` on the entries ``m[i][j]`` (floats or arrays)."""
-    (r00, r01, r02, x), (r10, r11, r12, y), (r20, r21, r22, z), (b0, b1, b2, b3) = m
-    residuals = (r00 * r00 + r10 * r10 + r20 * r20 - 1.0, r01 * r01 + r11 * r11 + r21 * r21 - 1.0,
-                 r02 * r02 + r12 * r12 + r22 * r22 - 1.0, r00 * r01 + r10 * r11 + r20 * r21,
-                 r00 * r02 + r10 * r12 + r20 * r22, r01 * r02 + r11 * r12 + r21 * r22,
-                 r00 * (r11 * r22 - r12 * r21) - r01 * (r10 * r22 - r12 * r20)
-                 + r02 * (r10 * r21 - r11 * r20) - 1.0, b0, b1, b2, b3 - 1.0)
+    residuals, translation = rigid_residuals(m)
     # NaN compares false, and max() drops it unless it comes first: the matrix is finite only
     # if the sum of the residuals and the translation is.
-    return (largest(residuals) <= atol) & (abs(sum(residuals) + (x + y + z)) < np.inf)
+    return (largest(residuals) <= atol) & (abs(sum(residuals) + translation) < np.inf)
 
 
 def wrap_angle(angle: ArrayLike) -> Array:
