@@ -24,11 +24,12 @@ from . import _ikine, dynamics, kinematics
 
 SOURCE = Path("mbotlib") / "_kernels.c"
 
-#: (name, driver, traced function, number of inputs, the thesis model's parameters or None)
+#: The C drivers: a kernel reads (cos q, sin q), (cos q, sin q, qd, qdd) or a 4×4 pose per row.
 _JOINTS, _DYNAMICS, _POSES = "JOINTS", "DYNAMICS", "POSES"
 
 
 def _specifications() -> list[tuple[str, str, object, int, list[float]]]:
+    """``(name, driver, traced function, number of inputs, the thesis model's parameters)``."""
     kin, links = kinematics.mbot(), dynamics.mbot_inertia()
     return [
         ("fkine", _JOINTS, kinematics.fkine_components(False), 12,

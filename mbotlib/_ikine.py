@@ -56,9 +56,9 @@ def _shoulder(r: Sequence[Component], s4: Component, c4: Component, s5: Componen
 
 
 def ikine_components(r: Sequence[Component], p: Sequence[Component]) -> list[Component]:
-    """The ``8 × 6`` joint angles, branch ``k = 4 i4 + 2 i5 + i2`` first, of the pose ``r``
-    (``{}^0T_6`` row-major, 16 entries) for ``p = (a_3, d_5)``, NaN where a branch is missing
-    or singular."""
+    """The ``8 × 6`` joint angles of Eq. (5)–(26), branch ``k = 4 i4 + 2 i5 + i2``, of the
+    pose ``r`` (``{}^0T_6`` row-major, 16 entries) for ``p = (a_3, d_5)``, NaN where a branch
+    is missing or singular."""
     a3, d5 = p
     x, y, z = r[3], r[7], r[11]
     # Eq. (5)-(7): the base origin seen from frame 6, {}^6P = -R^T p.

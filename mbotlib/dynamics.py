@@ -15,9 +15,10 @@ Conventions (stated once, used everywhere):
 * The 30 g drill payload (§2.8.5) is a point mass at the tool centre point (origin of {6}) by
   default; its centre is not published.
 
-Two implementations: a vectorized iterative Newton–Euler after Craig [13] (``rnea`` and
-everything built on it, batched over poses), and a pinocchio model (``pinocchio_model``) used
-as the independent cross-check.  :mod:`mbotlib.urdf` exports the arm as a URDF.
+Two implementations: the iterative Newton–Euler after Craig [13] (``rnea`` and everything
+built on it, batched over poses, compiled from :func:`newton_euler_components`), and a
+pinocchio model (``pinocchio_model``) used as the independent cross-check.
+:mod:`mbotlib.urdf` exports the arm as a URDF.
 """
 
 from __future__ import annotations
