@@ -22,6 +22,18 @@ Error check_target(const State& s, uint8_t joint, int32_t mdeg, Rejection& why) 
   return Error::JointLimit;
 }
 
+// The holds a stop left (up to six joints), taken with the tick excluded.  Together with the
+// rest of a move's first critical section they can outlast the tick's spin (10 us of jitter
+// under the hostile traffic of tests/test_firmware_safety.py, seeds 400 and 404, on the
+// redesign's build), so the default build takes them in a section of their own; the thesis's
+// build keeps the one section it was measured with in Chapters 5 and 6 (its margin there:
+// 14 us).
+#if defined(MBOT_CONTROLLER_THESIS)
+constexpr bool kHoldsInOwnSection = false;
+#else
+constexpr bool kHoldsInOwnSection = true;
+#endif
+
 // Motion is refused while a fault or the stop is latched (checked with the tick excluded).
 Error motion_refused(const State& s) {
   if (s.sensor_faults) return Error::SensorFault;
@@ -73,13 +85,13 @@ Error move(State& s, const int32_t* targets_mdeg, uint8_t first, uint8_t count, 
   {
     // The move starts where the references are now.  It replaces a streamed trajectory (the
     // other joints stop there too) and adds to a step move in progress (the other joints keep
-    // their targets).  (Short: it delays the tick's entry, which the spin absorbs; the holds a
-    // stop left, up to six, in a section of their own, so that neither outlasts the spin.)
-    {
+    // their targets).  (Short: it delays the tick's entry, which the spin absorbs.)
+    if (kHoldsInOwnSection) {
       CriticalSection hold;
       stepper::complete_hold(s);
     }
     CriticalSection guard;
+    if (!kHoldsInOwnSection) stepper::complete_hold(s);
     const Error refused = motion_refused(s);
     if (refused != Error::None) return refused;
     before = s.epoch;
@@ -175,11 +187,12 @@ Error queue_segment(State& s, const int32_t* end_mdeg, int32_t duration_millis, 
   int32_t start[kJoints];
   uint8_t epoch;
   {
-    {
-      CriticalSection hold;  // (a section of its own: see move)
+    if (kHoldsInOwnSection) {
+      CriticalSection hold;
       stepper::complete_hold(s);
     }
     CriticalSection guard;
+    if (!kHoldsInOwnSection) stepper::complete_hold(s);
     const Error refused = motion_refused(s);
     if (refused != Error::None) return refused;
     if (static_cast<uint8_t>(s.head - s.tail) >= kSegmentQueueLength) return Error::QueueFull;
