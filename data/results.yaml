@@ -133,10 +133,10 @@ results:
   status: misses
   evidence: companion
   note: '"No overshoot" (zeta = 1) read as at most one sensor count. Arriving at the end of a profiled
-    move, a joint can hover at the boundary between the count nearest its target and the next; each
-    toggle of the reading kicks the command (the estimate and the feed-forward step), and it passes the
-    target by a little more than one count before it rests. Feed-forwards of 0.6 and 1.5 times the sliding
-    friction, K_p 90 /s and K 14 V per rad/s each left a larger worst overshoot over the same steps.'
+    move, a joint can hover at the boundary between the count nearest its target and the next; each toggle
+    of the reading kicks the command (the estimate and the feed-forward step), and it passes the target
+    by a little more than one count before it rests. Feed-forwards of 0.6 and 1.5 times the sliding friction,
+    K_p 90 /s and K 14 V per rad/s each left a larger worst overshoot over the same steps.'
 - id: r8.sim20.settling_max
   source: §4.1, Eq. (61)
   quantity: 'simulate_cascade, steps of 1-10 counts at the corners of friction, k_m and inertia at +-20
