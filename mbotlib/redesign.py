@@ -15,10 +15,14 @@ The plant of the design is what the firmware's loop really contains, which Chapt
 
 The design (:func:`design`): a PI velocity controller ``D_1(z) = K (z - z_0) / (z - 1)``
 whose zero cancels the drive's mechanical pole, after an estimate without the low-pass stage
-(its one-sample lag costs the phase the §4.1.1 overshoot needs); a proportional position
+(its one-sample lag costs the phase the §4.1 overshoot needs); a proportional position
 controller ``D_2 = K_p`` at 3.2 ms on the error in whole sensor counts.  The closed loops
-(:func:`velocity_closed_loop`, :func:`position_closed_loop`) give the figures of §4.1.1
-(Eq. (53)-(63)); :func:`margins` the gain, phase and delay margins of the open ones.
+(:func:`velocity_closed_loop`, :func:`position_closed_loop`) give the figures of §4.1
+(Eq. (53)-(63)); :func:`margins` the gain, phase and delay margins of the open ones.  A friction
+feed-forward ``V_f sign(ω_ref)`` (:func:`breakaway_voltage`, Appendix A.7) takes the wait for
+the break-away voltage out of small steps; :func:`overshoot_and_settling` reads §4.1's step
+requirements on the quantized plant, :func:`simulated_step` runs the loop with friction in
+:func:`mbotlib.simulation.simulate_cascade`.
 
 :func:`fixed_point` maps a design to the firmware's integer constants (the Q formats of
 ``firmware/mbot/src/core/coefficients.h``); :func:`firmware_header` is the text of
@@ -251,7 +255,7 @@ def design(position_gain: float = 100.0, gain: float = 11.0, average: int = 2) -
     voltage (:func:`breakaway_voltage`) less ``K K_p q`` (``q`` one count): a joint stuck one
     count off its target breaks away at once, instead of waiting for the integrator, and on
     arrival the command drops by ``V_f``, so that the drive's friction stops it.  The defaults
-    are the values the Chapter 8 notebook shows meet §4.1.1 over every joint's inertia range."""
+    are the values the Chapter 8 notebook shows meet §4.1 over every joint's inertia range."""
     inner, _ = sample_periods()
     tau = drive_for(mean_joint_inertia(2)).without_inductance().tau_m()
     count = 2 * math.pi / 2**SENSOR_BITS

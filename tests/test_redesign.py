@@ -1,5 +1,5 @@
 """The controller redesign of Chapter 8: its coefficients in the firmware are generated from the
-design, and the design meets §4.1.1 in the linear model over every joint's inertia range."""
+design, and the design meets §4.1 in the linear model over every joint's inertia range."""
 
 import dataclasses
 import math
@@ -68,7 +68,7 @@ def test_sampled_drive_is_the_zoh_drive_without_delay():
 
 @pytest.mark.parametrize("joint", range(1, 7))
 def test_linear_design_meets_the_requirements_over_the_inertia_range(joint):
-    """§4.1.1 (Eq. (53)-(63)) in the sampled linear model with the 200 µs delay and the
+    """§4.1 (Eq. (53)-(63)) in the sampled linear model with the 200 µs delay and the
     estimate: velocity loop rise <= 4.8 ms, overshoot <= 20 %, settling (into 1 %, Eq. (58))
     <= 24 ms; position loop rise <= 19.2 ms, settling <= 96 ms, no overshoot (zeta = 1); margins
     >= 6 dB, 45 deg."""
