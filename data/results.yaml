@@ -144,13 +144,16 @@ results:
   unit: ms
   kind: upper-bound
   target: 96
-  ours: 40.3
+  ours: 99.0
   tolerance:
     abs: 0
   regression:
     abs: 1.0
-  status: meets
+  status: misses
   evidence: companion
+  note: At friction x1.2 and k_m x0.8 the drive breaks away only at 1.5 V (95 mA x 1.2 / 0.8 through R_a);
+    the feed-forward with one count of error gives 1.04 V, so a one-count step waits for the integrator
+    and settles just beyond 96 ms. Every other corner settles well within it.
 - id: r8.sim20.overshoot_max
   source: §4.1, Eq. (62)
   quantity: 'simulate_cascade, steps of 1-10 counts at the corners of friction, k_m and inertia at +-20
@@ -158,13 +161,15 @@ results:
   unit: counts
   kind: upper-bound
   target: 1.0
-  ours: 1.0
+  ours: 1.08
   tolerance:
     abs: 0
   regression:
     abs: 0.05
-  status: meets
+  status: misses
   evidence: companion
+  note: 'The same corner (friction x1.2, k_m x0.8): the one-count step that waits for the integrator slips
+    past the count nearest its target by a little more than one count.'
 - id: r8.fig6_8.position_error
   source: §6.4, Fig. 6.8 scenario
   quantity: positioning error along the 1-57 deg LSPB, firmware in the loop (redesign)
