@@ -140,13 +140,14 @@ def test_fil_trajectory_agrees_with_python():
 def test_tick_budget_under_serial_load():
     """The control tick of six joints under continuous commands and status queries: at most
     200 µs at 16 MHz, period 800 µs and outer period 3.2 ms exact (jitter 0, target <= 1 %),
-    never late (the synchronising spin always had time left)."""
+    never late (the synchronising spin's window holds the worst entry the measured critical
+    sections and interrupts allow)."""
     run = sim.run_script(sim.serial_load_script(), quiet_ms=5)
     figures = run.tick_us()
     assert figures["duration_max"] <= 200.0
-    assert figures["jitter"] <= 8.0 and figures["period_mean"] == pytest.approx(800.0, abs=1e-3)
+    assert figures["period_min"] == figures["period_max"] == 800.0, figures
     assert figures["outer_period_mean"] == pytest.approx(3200.0, abs=1e-3)
-    assert figures["spin_min"] > 0
+    assert figures["sync_margin_min"] > 0, figures
     assert run.report["uart"]["rx_overruns"] == 0
     assert "error" not in run.output and run.output.count("ok") >= 90
     status = [protocol.parse_status(line) for line in run.output.splitlines()

@@ -185,13 +185,28 @@ def test_a_full_queue_answers_at_once_and_status_always_answers(seed):
     assert run.report["simulated_s"] < 2.0
 
 
+def test_the_sampling_instant_stays_on_its_grid_whatever_the_critical_sections():
+    """The planner's longest critical sections (a move handed over from a move in progress, the
+    holds a stop left pending) aimed at many phases of the period: no sampling instant leaves
+    its 12,800-cycle grid (a late one shows as one period short and one long), and the window
+    holds the worst entry of the parts measured here."""
+    run = run_script(traffic.critical_section_script(), quiet_ms=5)
+    tick = run.tick_us()
+    assert run.output.count("ok") == 78 and "error" not in run.output
+    assert tick["period_min"] == tick["period_max"] == 800.0, tick
+    assert tick["sync_margin_min"] > 0, tick
+
+
 def test_the_tick_never_overruns_under_hostile_traffic():
     """Every command, malformed lines, garbage, real-time bytes anywhere (also mid-line),
     status queries, over six seeds (the runs the Chapter 5 figures come from): the sampling
-    instant stays on its 12,800-cycle grid (no overrun), and no tick takes more than 200 µs."""
+    instant stays on its 12,800-cycle grid (no overrun), and no tick takes more than 200 µs.
+    The synchronising spin's window holds the latest entry the measured parts allow (the
+    longest other interrupt, then the main loop's longest critical section), not only the
+    entries these runs happened to produce."""
     tick, runs = traffic.tick_under_hostile_traffic()
     assert tick["period_min"] == tick["period_max"] == 800.0
-    assert tick["spin_min"] > 0
+    assert tick["sync_margin_min"] > 0, tick
     assert tick["duration_max"] <= 200.0, tick
     for run in runs:
         status = protocol.parse_status(

@@ -163,6 +163,7 @@ static int run_cycles(avr_cycle_count_t cycles)
 	int running = 1;
 	while (running && sim.avr->cycle < until) {
 		const int state = avr_run(sim.avr);
+		probes_step(&sim.probes);
 		if (state == cpu_Done || state == cpu_Crashed) {
 			fprintf(stderr, "mbot_sim: the MCU %s at cycle %llu\n",
 			        state == cpu_Done ? "stopped" : "crashed", (unsigned long long)sim.avr->cycle);

@@ -1,8 +1,13 @@
 #include "probes.h"
 
+#include <stddef.h>
 #include <string.h>
 
 #include <avr_ioport.h>
+#include <sim_interrupts.h>
+
+/* ATmega328P: TIMER1_COMPA (the control tick) */
+#define TICK_VECTOR 11
 
 static void stats_add(stats_t *s, uint64_t value)
 {
@@ -34,6 +39,8 @@ static void tick_edge(avr_irq_t *irq, uint32_t value, void *param)
 		stats_add(p->tick_is_outer ? &p->outer_ticks : &p->other_ticks, now - p->tick.rise);
 		p->tick_is_outer = 0;
 	}
+	if (value && !p->tick.level && p->match)
+		stats_add(&p->sample_delay, now - p->match);
 	if (value && !p->tick.level && p->trace->file)
 		trace_tick(p->trace, now);
 	probe_update(&p->tick, value, now);
@@ -62,7 +69,46 @@ static void entry_edge(avr_irq_t *irq, uint32_t value, void *param)
 {
 	(void)irq;
 	probes_t *p = param;
+	if (value && !p->entry.level && p->match)
+		stats_add(&p->entry_delay, p->avr->cycle - p->match);
 	probe_update(&p->entry, value, p->avr->cycle);
+}
+
+static void vector_pending(avr_irq_t *irq, uint32_t value, void *param)
+{
+	(void)irq;
+	probes_t *p = param;
+	if (value)
+		p->match = p->avr->cycle;
+}
+
+static void vector_running(avr_irq_t *irq, uint32_t value, void *param)
+{
+	probes_t *p = param;
+	const uint8_t vector = ((avr_int_vector_t *)((char *)irq - offsetof(avr_int_vector_t, irq) -
+	                                             AVR_INT_IRQ_RUNNING * sizeof *irq))->vector;
+	if (value) {
+		p->isr_start[vector] = p->avr->cycle;
+	} else if (p->avr->cycle - p->isr_start[vector] > p->isr_max) {
+		p->isr_max = p->avr->cycle - p->isr_start[vector];
+		p->isr_max_vector = vector;
+	}
+}
+
+void probes_step(probes_t *p)
+{
+	avr_t *avr = p->avr;
+	if (avr->interrupts.running_ptr)
+		return;  /* in an interrupt */
+	const int on = avr->sreg[S_I] != 0;
+	if (p->interrupts_on && !on) {
+		p->masked_since = avr->cycle;
+		p->masked_pc = avr->pc;
+	} else if (!p->interrupts_on && on && p->tick.ticks && avr->cycle - p->masked_since > p->masked_max) {
+		p->masked_max = avr->cycle - p->masked_since;
+		p->masked_max_pc = p->masked_pc;
+	}
+	p->interrupts_on = on;
 }
 
 void probes_attach(probes_t *probes, avr_t *avr, trace_t *trace)
@@ -78,4 +124,12 @@ void probes_attach(probes_t *probes, avr_t *avr, trace_t *trace)
 	                        entry_edge, probes);
 	avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('C'), IOPORT_IRQ_PIN1),
 	                        stream_edge, probes);
+	for (int k = 0; k < avr->interrupts.vector_count; k++) {
+		avr_int_vector_t *vector = avr->interrupts.vector[k];
+		if (vector->vector == TICK_VECTOR) {
+			avr_irq_register_notify(&vector->irq[AVR_INT_IRQ_PENDING], vector_pending, probes);
+		} else if (vector->vector < 64) {
+			avr_irq_register_notify(&vector->irq[AVR_INT_IRQ_RUNNING], vector_running, probes);
+		}
+	}
 }

@@ -48,7 +48,13 @@ void report_write(const char *path, avr_t *avr, const uart_bridge_t *bridge,
 	write_stats(f, "outer_tick_cycles", &probes->outer_ticks, ", ");
 	write_stats(f, "other_tick_cycles", &probes->other_ticks, ",\n            ");
 	write_stats(f, "outer_period_cycles", &probes->outer.period, ", ");
-	write_stats(f, "spin_cycles", &probes->entry.high, "},\n");
+	write_stats(f, "spin_cycles", &probes->entry.high, ",\n            ");
+	write_stats(f, "entry_delay_cycles", &probes->entry_delay, ", ");
+	write_stats(f, "sample_delay_cycles", &probes->sample_delay, ",\n            ");
+	fprintf(f, "\"critical_max_cycles\": %llu, \"critical_max_address\": %u, "
+	           "\"interrupt_max_cycles\": %llu, \"interrupt_max_vector\": %u},\n",
+	        (unsigned long long)probes->masked_max, probes->masked_max_pc,
+	        (unsigned long long)probes->isr_max, probes->isr_max_vector);
 	fprintf(f, "  \"sensors\": {\"faulty_frames\": [");
 	write_counts(f, bus->faulty_frames);
 	fprintf(f, "], \"clear_commands\": [");

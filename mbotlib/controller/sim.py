@@ -23,10 +23,12 @@ import fcntl
 import json
 import math
 import os
+import re
 import subprocess
 import tempfile
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from functools import cache
 from pathlib import Path
 from typing import Any
 
@@ -336,13 +338,37 @@ def serial_load_script(rounds: int = 12) -> list[str]:
     return script
 
 
+#: The timer interrupt's own cycles that the synchronising spin cannot absorb: from its entry
+#: (PC0 rising) to the spin's first read of TCNT1, and the spin's 16 before the sampling instant
+#: (``hal/control_timer.cpp``).
+SPIN_OVERHEAD_CYCLES = 32
+
+
+@cache
+def sync_window_cycles() -> int:
+    """The latest entry of the tick's interrupt (PC0 rising, cycles after Timer1's compare match)
+    that still samples on the 800 µs grid: ``kSyncCycles`` of ``hal/control_timer.h`` less
+    :data:`SPIN_OVERHEAD_CYCLES`."""
+    header = FIRMWARE_DIR / "mbot" / "src" / "hal" / "control_timer.h"
+    match = re.search(r"constexpr\s+uint16_t\s+kSyncCycles\s*=\s*(\d+)\s*;", header.read_text())
+    if match is None:
+        raise SimulatorError(f"{header}: no 'constexpr uint16_t kSyncCycles = <cycles>;'")
+    return int(match[1]) - SPIN_OVERHEAD_CYCLES
+
+
 def tick_us(report: dict[str, Any]) -> dict[str, float]:
     """The control tick from the probe pins of a harness report [µs]: the period (PB0 rising to
     rising), the tick's duration (PB0 high) over all ticks and over those that start an outer
-    period (PB1), the outer period (PB1), and the synchronising spin (PC0: its minimum is the
-    margin the interrupt's entry had left before the sampling instant)."""
+    period (PB1), the outer period (PB1); and what may delay the sampling instant, timed from
+    Timer1's compare match: the interrupt's latest entry (PC0 rising), the main loop's longest
+    critical section and the longest other interrupt.  ``entry_bound`` is the latest entry
+    those allow (the longest other interrupt, then, on the instruction after its return, the
+    longest critical section, then the tick's own entry), ``sync_margin_min`` what the window
+    (:func:`sync_window_cycles`) leaves after it or after the latest entry seen, if later."""
     f = report["f_cpu"] / 1e6
     probe = report["probe"]
+    entry = probe["entry_delay_cycles"]
+    bound = entry["min"] + probe["interrupt_max_cycles"] + probe["critical_max_cycles"] + 4
     figures = {"period_mean": probe["period_cycles"]["mean"] / f,
                "period_min": probe["period_cycles"]["min"] / f,
                "period_max": probe["period_cycles"]["max"] / f,
@@ -353,7 +379,11 @@ def tick_us(report: dict[str, Any]) -> dict[str, float]:
                "outer_period_mean": probe["outer_period_cycles"]["mean"] / f,
                "outer_period_min": probe["outer_period_cycles"]["min"] / f,
                "outer_period_max": probe["outer_period_cycles"]["max"] / f,
-               "spin_min": probe["spin_cycles"]["min"] / f}
+               "entry_max": entry["max"] / f,
+               "critical_max": probe["critical_max_cycles"] / f,
+               "interrupt_max": probe["interrupt_max_cycles"] / f,
+               "entry_bound": bound / f,
+               "sync_margin_min": (sync_window_cycles() - max(bound, entry["max"])) / f}
     figures["jitter"] = max(figures["period_max"] - figures["period_mean"],
                             figures["period_mean"] - figures["period_min"])
     return figures

@@ -4,6 +4,8 @@ tick and safety figures are measured (``tests/test_firmware_safety.py``, the Cha
 :func:`hostile_script` mixes every command of Appendix C and its extensions (in and out of the
 limits), malformed lines, random bytes, the real-time bytes anywhere (also in the middle of a
 line) and status queries, as chunks for :func:`mbotlib.controller.sim.run_script`.
+:func:`critical_section_script` aims the main loop's longest critical sections at every phase
+of the control period.
 """
 
 from __future__ import annotations
@@ -90,6 +92,22 @@ def hostile_script(rng: np.random.Generator, count: int) -> list[str]:
             text = text[:at] + byte + text[at:]
         chunks.append(text + ("\n" if rng.random() < 0.7 else ""))
     return chunks + ["~\n", "\x18\n", protocol.STATUS_QUERY + "\n"]
+
+
+def critical_section_script(rounds: int = 39) -> list[str]:
+    """The planner's longest critical sections at many phases of the 800 µs period: a G3 of all
+    six joints into the move in progress, then a stop and resume that leave the stopped joints'
+    holds pending (each joint's waits for its outer tick, up to 3.2 ms) for a G4 that ends ten
+    byte times after them (the planner takes the pending holds at once).  The G3 lines start
+    with 0 .. 12 blanks, the G4 lines with 0 .. 4: a blank moves what follows by a byte time
+    (3,056 cycles, against the 12,800 of the period)."""
+    poses = ([30, 20, 20, 45, 45, 45], [60, 40, 40, 80, 80, 80], [10, 5, 5, 20, 20, 20])
+    stop_resume = (protocol.STOP + protocol.RESUME).decode("latin-1")
+    script = []
+    for k in range(rounds):
+        script.append(" " * (k % 13) + protocol.all_joints_command(poses[k % 3]) + "\n")
+        script.append(f"{stop_resume}{' ' * (k % 5)}G4 a{1 + k % 6} b{10 + k % 7};\n")
+    return script
 
 
 #: The seeds and length of the hostile traffic under which the tick figures are measured.
