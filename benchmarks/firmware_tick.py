@@ -12,8 +12,10 @@ Three runs of the real ELF on the simulated ATmega328P at 16 MHz, with the drive
               sends it, for a few seconds of wall time.
 Per run: the tick's duration (six joints; PB0 high) mean and worst, in cycles and µs, the worst
 of the ticks that start an outer period, the period and its jitter (PB0 rising to rising), the
-outer period (PB1), and the least time the synchronising spin had left (PC0).  Budgets: worst
-tick <= 200 µs, jitter <= 1 % of the 800 µs period.  Before the fixed-point rewrite the tick
+outer period (PB1); the timer interrupt's latest entry (PC0), the main loop's longest critical
+section and the longest other interrupt, and the margin the synchronising spin's window leaves
+after the latest entry they allow (mbotlib.controller.sim.tick_us).  Budgets: worst tick
+<= 200 µs, jitter <= 1 % of the 800 µs period.  Before the fixed-point rewrite the tick
 took 577 µs mean, 698 µs worst, period 793 .. 804 µs under test traffic.
 """
 
@@ -60,8 +62,11 @@ def show(name: str, report: dict) -> dict[str, float]:
           f"{figures['outer_tick_max']:.1f} us")
     print(f"          period {figures['period_min']:.3f} .. {figures['period_max']:.3f} us "
           f"(jitter {figures['jitter']:.3f} us = {100 * figures['jitter'] / 800:.3f} %), "
-          f"outer period {figures['outer_period_mean']:.3f} us, spin margin >= "
-          f"{figures['spin_min']:.2f} us, {report['uart']['rx_overruns']} bytes lost")
+          f"outer period {figures['outer_period_mean']:.3f} us, {report['uart']['rx_overruns']} "
+          "bytes lost")
+    print(f"          entry <= {figures['entry_max']:.2f} us after the compare match; longest "
+          f"critical section {figures['critical_max']:.2f} us, other interrupt "
+          f"{figures['interrupt_max']:.2f} us: sync margin {figures['sync_margin_min']:.2f} us")
     return figures
 
 
@@ -77,8 +82,9 @@ def main(argv: list[str]) -> int:
     results = {"idle": show("idle", idle.report), "scripted": show("scripted", scripted.report),
                "host": show("host", host_load(1.0 if args.quick else 4.0))}
     ok = all(f["duration_max"] <= TARGET_WORST_US and f["jitter"] <= TARGET_JITTER * 800
-             for f in results.values())
-    print(f"targets (worst <= {TARGET_WORST_US:.0f} us, jitter <= {100 * TARGET_JITTER:.0f} %): "
+             and f["sync_margin_min"] > 0 for f in results.values())
+    print(f"targets (worst <= {TARGET_WORST_US:.0f} us, jitter <= {100 * TARGET_JITTER:.0f} %, "
+          "sync margin > 0): "
           f"{'met' if ok else 'MISSED'}")
     return 0 if ok else 1
 

@@ -73,9 +73,10 @@ Error move(State& s, const int32_t* targets_mdeg, uint8_t first, uint8_t count, 
   {
     // The move starts where the references are now.  It replaces a streamed trajectory (the
     // other joints stop there too) and adds to a step move in progress (the other joints keep
-    // their targets).  (Short: it delays the tick's entry, which the spin absorbs.)
-    CriticalSection guard;
+    // their targets).  (Short: it delays the tick's entry, which the spin absorbs; so the
+    // pending holds are taken before it, one joint at a time.)
     stepper::complete_hold(s);
+    CriticalSection guard;
     const Error refused = motion_refused(s);
     if (refused != Error::None) return refused;
     before = s.epoch;
@@ -170,9 +171,9 @@ Error queue_segment(State& s, const int32_t* end_mdeg, int32_t duration_millis, 
   // stream (stop, fault, reset) or before anything was planned, the references.
   int32_t start[kJoints];
   uint8_t epoch;
+  stepper::complete_hold(s);
   {
     CriticalSection guard;
-    stepper::complete_hold(s);
     const Error refused = motion_refused(s);
     if (refused != Error::None) return refused;
     if (static_cast<uint8_t>(s.head - s.tail) >= kSegmentQueueLength) return Error::QueueFull;

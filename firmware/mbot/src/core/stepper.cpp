@@ -1,5 +1,7 @@
 #include "stepper.h"
 
+#include "critical.h"
+
 namespace mbot {
 namespace stepper {
 
@@ -46,10 +48,15 @@ void stop_step(State& s) {
 }
 
 void complete_hold(State& s) {
-  for (uint8_t j = 0; j < kJoints; ++j) {
-    if (s.stop_request & (1u << j)) hold_measured(s.joint[j]);
+  // One joint per critical section: the tick's entry waits for one hold at most (the spin
+  // absorbs that), and a tick in between takes the rest itself.
+  for (uint8_t j = 0, bit = 1; j < kJoints; ++j, bit <<= 1) {
+    CriticalSection guard;
+    if (s.stop_request & bit) {
+      hold_measured(s.joint[j]);
+      s.stop_request = static_cast<uint8_t>(s.stop_request & ~bit);
+    }
   }
-  s.stop_request &= kStopBrake;
 }
 
 void set_limit_window(Joint& joint) {

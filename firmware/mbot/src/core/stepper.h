@@ -30,8 +30,8 @@ void discard_stream(State& s);  // stop where the reference is: no segment, no f
 // measured, taken at its next outer tick in place of Eq. (102) (spread, so that no tick is
 // longer for it).  begin_tick() calls it while State::stop_request is set.
 void stop_step(State& s);
-// The main loop, in a critical section, before it plans from the references: the holds still
-// pending, at once.
+// The main loop, before it plans from the references: the holds still pending, at once (each
+// joint's in a critical section of its own).
 void complete_hold(State& s);
 
 // (Inline: they run once per tick, in the timer interrupt.)
