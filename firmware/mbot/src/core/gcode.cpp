@@ -101,13 +101,22 @@ Error calibrate(State& s, Storage& storage, uint8_t joint, int32_t offset_mdeg, 
     return Error::JointLimit;
   }
   const int32_t new_offset_sub = mdeg_to_sub_counts(offset_mdeg);
+  Joint moved;  // the limit window in the new frame (computed outside the critical section)
+  moved.lower = s.joint[joint].lower;
+  moved.upper = s.joint[joint].upper;
+  moved.step.offset = new_offset_sub;
+  stepper::set_limit_window(moved);
   {
     CriticalSection guard;
+    planner::cancel(s);  // the queued segments were in the old frame
+  }
+  {
+    CriticalSection guard;  // (the tick leaves the reference alone now: nothing is streamed)
     Joint& j = s.joint[joint];
     const int32_t shift = j.step.offset - new_offset_sub;
-    planner::cancel(s);  // the queued segments were in the old frame
     j.step.offset = new_offset_sub;
-    stepper::set_limit_window(j);
+    j.limit_low_counts = moved.limit_low_counts;
+    j.limit_span_counts = moved.limit_span_counts;
     j.step.target = wrap_sub_counts(j.step.target_sub_counts() + shift) * 256;  // it does not move
     s.flags &= static_cast<uint8_t>(~kFlagCalibrationDefault);
   }

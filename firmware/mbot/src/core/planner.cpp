@@ -74,16 +74,18 @@ Error move(State& s, const int32_t* targets_mdeg, uint8_t first, uint8_t count, 
     // The move starts where the references are now.  It replaces a streamed trajectory (the
     // other joints stop there too) and adds to a step move in progress (the other joints keep
     // their targets).  (Short: it delays the tick's entry, which the spin absorbs; so the
-    // pending holds are taken before it, one joint at a time.)
+    // pending holds are taken before it, one joint at a time, and the references read after.)
     stepper::complete_hold(s);
     CriticalSection guard;
     const Error refused = motion_refused(s);
     if (refused != Error::None) return refused;
     before = s.epoch;
     cancel(s);
-    for (uint8_t j = 0; j < kJoints; ++j) start[j] = s.joint[j].step.target_sub_counts();
     epoch = s.epoch;
   }
+  // From here the tick leaves the references alone (no stream runs, no hold is pending) until
+  // a stop, a fault or a reset, which change the epoch that the publication below checks.
+  for (uint8_t j = 0; j < kJoints; ++j) start[j] = s.joint[j].step.target_sub_counts();
   const bool after_move = s.planned_move && before == s.planned_epoch;  // (the main loop's own)
   for (uint8_t j = 0; j < kJoints; ++j) {
     end[j] = after_move ? s.stream_end[j] : start[j];
@@ -178,12 +180,11 @@ Error queue_segment(State& s, const int32_t* end_mdeg, int32_t duration_millis, 
     if (refused != Error::None) return refused;
     if (static_cast<uint8_t>(s.head - s.tail) >= kSegmentQueueLength) return Error::QueueFull;
     epoch = s.epoch;
-    if (epoch != s.planned_epoch) {
-      for (uint8_t j = 0; j < kJoints; ++j) start[j] = s.joint[j].step.target_sub_counts();
-    }
   }
-  if (epoch == s.planned_epoch) {
-    for (uint8_t j = 0; j < kJoints; ++j) start[j] = s.stream_end[j];
+  // (Another epoch than the last plan's: the tick has discarded its stream, and it leaves the
+  // references alone until the next stop, fault or reset, which the publication checks.)
+  for (uint8_t j = 0; j < kJoints; ++j) {
+    start[j] = epoch == s.planned_epoch ? s.stream_end[j] : s.joint[j].step.target_sub_counts();
   }
   Segment& slot = s.queue[s.head & kQueueMask];  // not visible to the tick until published
   for (uint8_t j = 0; j < kJoints; ++j) {

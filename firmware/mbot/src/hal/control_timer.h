@@ -5,8 +5,8 @@
 // kSyncCycles after the compare match before it reads the sensors, so that the latency of its
 // entry (another interrupt or a critical section in progress) does not move the sampling
 // instant, nor anything after it.  The interrupt
-// runs with interrupts disabled (the spin < 48 us and the tick < 200 us, after at most one
-// critical section of 23 us: the USART's two-byte receive FIFO holds 347 us of input); a tick
+// runs with interrupts disabled (the spin < 32 us and the tick < 200 us, after at most one
+// critical section of 10 us: the USART's two-byte receive FIFO holds 347 us of input); a tick
 // that enters after its sampling instant is reported as an overrun.
 // Arduino's Timer0 interrupt (millis) is switched off: nothing here uses it.
 #pragma once
@@ -16,10 +16,10 @@ namespace control_timer {
 
 // Cycles from the compare match to the sampling instant.  The entry may wait for the receive
 // interrupt (231 cycles) and, on the instruction after its return, the main loop's longest
-// critical section (planner::move, 371), then takes its own 57 to the spin: these, and the
-// spin's own 32, must fit, with a margin (sim.tick_us's sync_margin_min, from the measured
-// parts: tests/test_firmware_safety.py).
-constexpr uint16_t kSyncCycles = 768;
+// critical section (planner::move's, 162), then takes its own 57 to the spin: these, and the
+// spin's own 32, must fit (sim.tick_us's sync_margin_min, from the measured parts:
+// tests/test_firmware_safety.py).
+constexpr uint16_t kSyncCycles = 512;
 
 // The controller's one state, whose tick this interrupt runs (a global: the interrupt reaches
 // every field at a fixed address, without a pointer).
