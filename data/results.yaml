@@ -111,7 +111,7 @@ results:
   unit: us
   kind: upper-bound
   target: 200
-  ours: 199.12
+  ours: 198.75
   tolerance:
     abs: 0
   regression:
