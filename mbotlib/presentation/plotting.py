@@ -2,20 +2,31 @@
 
 Every figure has units on every axis; its thesis number is in its caption (the notebook
 cell's ``mystnb.figure`` metadata), not in the image.
+
+Figures are drawn for the book's text column: at most :data:`COLUMN_WIDTH` inches wide at
+:data:`FIGURE_DPI`, so that the book shows them at their natural size, with no text smaller
+than :data:`MIN_FONT_PT` (11 CSS pixels).  In a notebook, :func:`setup_notebook` makes the
+inline backend send each figure as :func:`figure_png`: a PNG of :data:`HIDPI` times the
+pixels, for high-DPI screens, shown at the figure's size, that records its smallest text.
 """
 
 from __future__ import annotations
 
 import math
+from base64 import b64encode
 from collections.abc import Iterable
 from fractions import Fraction
+from io import BytesIO
 
 import control as ct
 import matplotlib as mpl
 import matplotlib.pyplot as plt
 import numpy as np
+from IPython import get_ipython
 from IPython.display import Markdown
 from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+from matplotlib.text import Text
 
 from ..control import LoopRequirements
 from ..data import load_equations, load_table
@@ -26,22 +37,75 @@ COLORS = {"thesis": "#1f77b4", "ours": "#d62728", "measured": "#2ca02c", "simula
           "limit": "#7f7f7f"}
 
 
+#: The widest figure, in inches at FIGURE_DPI: 660 CSS pixels, within the book's text column
+#: (672 px in a 1280 px wide window), so that no figure is shrunk to fit.
+COLUMN_WIDTH = 6.6
+FIGURE_DPI = 100
+#: The book's images have this many times the pixels they are shown with (high-DPI screens).
+HIDPI = 2
+#: The smallest font of any text in a figure: 8 pt at FIGURE_DPI is 11.1 CSS pixels.
+MIN_FONT_PT = 8.0
+#: The PNG text chunk in which figure_png records the smallest text, in image pixels.
+SMALLEST_TEXT_KEY = "mbot:smallest-text-px"
+
+
+def column_figsize(height: float) -> tuple[float, float]:
+    """The size of a figure as wide as the book's column, ``height`` inches tall."""
+    return (COLUMN_WIDTH, height)
+
+
 def setup_notebook() -> None:
-    """Deterministic printing and a consistent figure style for the book's notebooks."""
+    """Deterministic printing and a consistent figure style for the book's notebooks; in
+    IPython, figures are displayed as :func:`figure_png`."""
     np.set_printoptions(precision=6, suppress=True, linewidth=100)
     mpl.rcParams.update({
-        "figure.figsize": (7.0, 4.2),
-        "figure.dpi": 100,
-        "savefig.dpi": 150,
+        "figure.figsize": column_figsize(3.8),
+        "figure.dpi": FIGURE_DPI,
+        "savefig.dpi": HIDPI * FIGURE_DPI,
         "figure.constrained_layout.use": True,
+        "font.size": 10,
         "axes.grid": True,
         "grid.alpha": 0.3,
-        "axes.titlesize": 11,
+        "axes.titlesize": 10,
         "axes.labelsize": 10,
+        "xtick.labelsize": 9,
+        "ytick.labelsize": 9,
         "legend.fontsize": 9,
+        "legend.title_fontsize": 9,
         "legend.frameon": False,
         "svg.hashsalt": "mbot-book",
     })
+    shell = get_ipython()
+    if shell is not None:
+        formatters = shell.display_formatter.formatters
+        for mime in ("image/svg+xml", "image/jpeg", "application/pdf"):
+            formatters[mime].pop(Figure, None)
+        formatters["image/png"].for_type(Figure, figure_png)
+
+
+def smallest_font_pt(fig: Figure) -> float:
+    """The font size of the smallest visible, non-empty text of ``fig``, in points."""
+    sizes = [text.get_fontsize() for text in fig.findobj(Text)
+             if text.get_visible() and text.get_text().strip()]
+    return float(min(sizes, default=math.inf))
+
+
+def figure_png(fig: Figure) -> tuple[str, dict[str, int]] | None:
+    """``fig`` as the book shows it: a PNG (base64) of HIDPI x FIGURE_DPI, cropped to what is
+    drawn, with the display ``width`` and ``height`` (CSS pixels) as its metadata and its
+    smallest text, in image pixels, recorded under SMALLEST_TEXT_KEY (the browser test
+    checks it as shown).  ``None`` for a figure with nothing drawn, as IPython's own."""
+    if not fig.axes and not fig.lines:
+        return None
+    dpi = HIDPI * fig.dpi
+    smallest = smallest_font_pt(fig) * dpi / 72
+    buffer = BytesIO()
+    fig.canvas.print_figure(buffer, format="png", dpi=dpi, bbox_inches="tight",
+                            facecolor=fig.get_facecolor(), edgecolor=fig.get_edgecolor(),
+                            metadata={SMALLEST_TEXT_KEY: f"{smallest:.2f}"})
+    png = buffer.getvalue()
+    width, height = int.from_bytes(png[16:20], "big"), int.from_bytes(png[20:24], "big")
+    return b64encode(png).decode("ascii"), {"width": width // HIDPI, "height": height // HIDPI}
 
 
 def equation_label(number: int) -> str:

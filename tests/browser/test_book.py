@@ -31,6 +31,7 @@ from urllib.parse import unquote, urlsplit
 
 import nbformat
 import pytest
+from PIL import Image
 from playwright.sync_api import (
     BrowserContext,
     ConsoleMessage,
@@ -41,6 +42,8 @@ from playwright.sync_api import (
     sync_playwright,
 )
 from sphinx_external_toc.parsing import parse_toc_yaml
+
+from mbotlib.presentation.plotting import HIDPI, SMALLEST_TEXT_KEY
 
 ROOT = Path(__file__).resolve().parents[2]
 HTML = ROOT / "_build" / "html"
@@ -58,6 +61,9 @@ SCREENSHOT_HEIGHT = 10000
 #: Each page has this long, from opening it to its screenshot: generous, because a loaded 2-core
 #: CI runner draws the 3-D scenes in software (an idle machine needs about 3 s for most pages).
 PAGE_BUDGET_S = 180
+
+#: The smallest text a figure may show, in CSS pixels (tick labels, legends, diagram labels).
+MIN_TEXT_PX = 11.0
 
 #: Every page of the toc, and the two that Sphinx adds.
 PAGES = [*parse_toc_yaml(ROOT / "_toc.yml"), "genindex", "search"]
@@ -86,6 +92,17 @@ _COLLECT = """async () => {
     overflowing: [...document.querySelectorAll('div.cell_output pre')]
                  .filter(e => e.scrollWidth > e.clientWidth + 1)
                  .map(e => e.textContent.slice(0, 80)),
+    figures: [...document.querySelectorAll('div.cell_output img')].map(i => {
+      const figure = i.closest('figure');
+      const caption = figure && figure.querySelector('figcaption .caption-text');
+      const box = getComputedStyle(i.parentElement);
+      return {src: i.src, alt: i.alt, natural: i.naturalWidth,
+              intended: Number(i.getAttribute('width')) || i.naturalWidth,
+              shown: i.getBoundingClientRect().width,
+              column: i.parentElement.clientWidth - parseFloat(box.paddingLeft)
+                      - parseFloat(box.paddingRight),
+              caption: caption ? caption.textContent.trim() : null};
+    }),
     cells: [...document.querySelectorAll('div.cell')].map(c => ({
       images: c.querySelectorAll('.cell_output img').length,
       scenes: c.querySelectorAll('.cell_output iframe.mbot-meshcat').length})),
@@ -261,6 +278,42 @@ def watch(page: Page, origin: str, problems: list[str]) -> None:
         if failed.url.startswith(origin + "/") else None)
 
 
+def figure_problems(figures: list[dict], origin: str) -> list[str]:
+    """Each figure a notebook draws is captioned, its alt text is its caption, and it is shown
+    at its intended width (not shrunk into the column) from an image of ``HIDPI`` times as
+    many pixels, whose smallest text (recorded in the PNG by the book's figure formatter,
+    :func:`mbotlib.presentation.plotting.figure_png`) is at least ``MIN_TEXT_PX`` CSS pixels
+    as shown."""
+    out = []
+    for figure in figures:
+        name = urlsplit(figure["src"]).path.rsplit("/", 1)[-1][:12]
+        if figure["caption"] is None:
+            out.append(f"figure {name}: no caption")
+        elif figure["alt"] != figure["caption"]:
+            out.append(f"figure {name}: alt text {figure['alt'][:40]!r} is not its caption "
+                       f"{figure['caption'][:40]!r}")
+        if figure["shown"] < figure["intended"] - 0.5:
+            out.append(f"figure {name}: {figure['intended']} px wide, shrunk to "
+                       f"{figure['shown']:.0f} px by the {figure['column']:.0f} px column")
+        if figure["natural"] < HIDPI * figure["shown"] - 1:
+            out.append(f"figure {name}: {figure['natural']} px for {figure['shown']:.0f} px "
+                       f"shown (under {HIDPI}x for high-DPI screens)")
+        target = _local_target(figure["src"], origin)
+        recorded = None
+        if target is not None and target[0].suffix == ".png" and target[0].is_file():
+            with Image.open(target[0]) as png:
+                recorded = png.info.get(SMALLEST_TEXT_KEY)
+        if recorded is None:
+            out.append(f"figure {name}: no record of its text size (not drawn by the book's "
+                       f"figure formatter)")
+            continue
+        text_px = float(recorded) * figure["shown"] / max(figure["natural"], 1)
+        if text_px < MIN_TEXT_PX:
+            out.append(f"figure {name}: smallest text {text_px:.1f} px as shown "
+                       f"(under {MIN_TEXT_PX} px)")
+    return out
+
+
 def content_problems(docname: str, found: dict, origin: str) -> list[str]:
     """What is wrong with the links, images, math and outputs that ``_COLLECT`` found."""
     out = link_problems(found["links"], found["resources"], origin)
@@ -271,6 +324,7 @@ def content_problems(docname: str, found: dict, origin: str) -> list[str]:
     out += [f"MathJax error: {text}" for text in found["math_errors"]]
     out += [f"raw TeX in the text: {text!r}" for text in found["raw_tex"]]
     out += [f"output wider than its box: {text!r}" for text in found["overflowing"]]
+    out += figure_problems(found["figures"], origin)
     expected = expected_outputs(docname)
     if expected is not None:
         if len(expected) != len(found["cells"]):
