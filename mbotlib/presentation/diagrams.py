@@ -18,6 +18,7 @@ from matplotlib.axes import Axes
 from matplotlib.patches import FancyArrowPatch, FancyBboxPatch
 
 from ..drive import Drive
+from .plotting import COLUMN_WIDTH, MIN_FONT_PT
 
 
 @dataclass(frozen=True)
@@ -35,7 +36,15 @@ class Block:
 #: A link between blocks: ``(from, to, label)``, or ``(from, to, label, via)`` routed through
 #: the points ``via`` (diagram units), e.g. a feedback path below the forward path.
 Link = tuple[str, str, str] | tuple[str, str, str, Sequence[tuple[float, float]]]
+#: An input or output arrow of a diagram, ``(start, end, label, "input" | "output")``, labelled
+#: at its free end: the start of an input, the end of an output.
+Terminal = tuple[tuple[float, float], tuple[float, float], str, str]
 INK = "#33415c"
+#: Inches per diagram unit of a diagram drawn in its own figure: at FONT_PT a 2.2-unit box holds
+#: a line of about 20 characters, and a diagram 11.4 units wide fills the book's column.
+SCALE = 0.55
+FONT_PT = MIN_FONT_PT
+MARGIN = 0.3
 
 
 def _edge_point(block: Block, toward: tuple[float, float]) -> tuple[float, float]:
@@ -47,12 +56,30 @@ def _edge_point(block: Block, toward: tuple[float, float]) -> tuple[float, float
     return (block.x, block.y + (block.height / 2) * (1 if dy > 0 else -1))
 
 
-def draw_blocks(blocks: dict[str, Block], links: Sequence[Link],
-                ax: Axes | None = None, title: str = "") -> Axes:
-    """Draw ``blocks`` and arrows between their edges (see :data:`Link`); a block labelled
-    ``"Σ"`` is drawn as a summing junction (a circle)."""
+def _extent(blocks: dict[str, Block], links: Sequence[Link],
+            terminals: Sequence[Terminal]) -> tuple[float, float, float, float]:
+    corners = [(b.x + sx * b.width / 2, b.y + sy * b.height / 2)
+               for b in blocks.values() for sx in (-1, 1) for sy in (-1, 1)]
+    corners += [point for link in links if len(link) > 3 for point in link[3]]  # type: ignore[misc]
+    corners += [point for terminal in terminals for point in terminal[:2]]
+    xs, ys = zip(*corners, strict=True)
+    return min(xs) - MARGIN, max(xs) + MARGIN, min(ys) - MARGIN, max(ys) + MARGIN + 0.2
+
+
+def draw_blocks(blocks: dict[str, Block], links: Sequence[Link], ax: Axes | None = None,
+                title: str = "", terminals: Sequence[Terminal] = ()) -> Axes:
+    """Draw ``blocks``, arrows between their edges (see :data:`Link`) and the diagram's
+    ``terminals``; a block labelled ``"Σ"`` is drawn as a summing junction (a circle).
+
+    Without ``ax``, the diagram gets a figure of its own at ``SCALE`` inches per unit, which
+    must fit the book's column (a ``ValueError`` says by how much it does not)."""
+    x0, x1, y0, y1 = _extent(blocks, links, terminals)
     if ax is None:
-        _, ax = plt.subplots(figsize=(9, 5))
+        width = (x1 - x0) * SCALE
+        if width > COLUMN_WIDTH:
+            raise ValueError(f"the diagram is {x1 - x0:.2f} units wide: {width:.2f} in, more "
+                             f"than the column's {COLUMN_WIDTH} in; lay it out in rows")
+        _, ax = plt.subplots(figsize=(width, (y1 - y0) * SCALE))
     for block in blocks.values():
         if block.label == "Σ":
             ax.add_patch(plt.Circle((block.x, block.y), block.width / 2, facecolor="white",
@@ -61,36 +88,48 @@ def draw_blocks(blocks: dict[str, Block], links: Sequence[Link],
             ax.add_patch(FancyBboxPatch((block.x - block.width / 2, block.y - block.height / 2),
                                         block.width, block.height, boxstyle="round,pad=0.05",
                                         facecolor=block.color, edgecolor=INK, linewidth=1.0))
-        ax.text(block.x, block.y, block.label, ha="center", va="center", fontsize=8)
+        ax.text(block.x, block.y, block.label, ha="center", va="center", fontsize=FONT_PT)
     for link in links:
-        start, end, label = link[:3]
-        via = list(link[3]) if len(link) > 3 else []  # type: ignore[misc]
-        a, b = blocks[start], blocks[end]
-        p = _edge_point(a, via[0] if via else (b.x, b.y))
-        q = _edge_point(b, via[-1] if via else (a.x, a.y))
-        points = [p, *via, q]
-        for u, v in zip(points[:-2], points[1:-1], strict=True):
-            ax.plot([u[0], v[0]], [u[1], v[1]], color=INK, linewidth=1.0)
-        ax.add_patch(FancyArrowPatch(points[-2], q, arrowstyle="-|>", mutation_scale=10,
-                                     color=INK, linewidth=1.0, shrinkA=0, shrinkB=0))
-        if label:
-            # the label sits on the longest segment
-            u, v = max(zip(points[:-1], points[1:], strict=True),
-                       key=lambda s: np.hypot(s[1][0] - s[0][0], s[1][1] - s[0][1]))
-            ax.text((u[0] + v[0]) / 2, (u[1] + v[1]) / 2 + 0.06, label, fontsize=7,
-                    ha="center", va="bottom", color="#7f1d1d",
-                    bbox={"facecolor": "white", "edgecolor": "none", "pad": 0.5})
-    corners = [(b.x + sx * b.width / 2, b.y + sy * b.height / 2)
-               for b in blocks.values() for sx in (-1, 1) for sy in (-1, 1)]
-    corners += [point for link in links if len(link) > 3 for point in link[3]]  # type: ignore[misc]
-    xs, ys = zip(*corners, strict=True)
-    ax.set_xlim(min(xs) - 0.6, max(xs) + 0.6)
-    ax.set_ylim(min(ys) - 0.4, max(ys) + 0.4)
+        _draw_link(ax, blocks, link)
+    for terminal in terminals:
+        _terminal(ax, terminal)
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
     ax.set_aspect("equal")
     ax.axis("off")
     if title:
         ax.set_title(title)
     return ax
+
+
+def _draw_link(ax: Axes, blocks: dict[str, Block], link: Link) -> None:
+    start, end, label = link[:3]
+    via = list(link[3]) if len(link) > 3 else []  # type: ignore[misc]
+    a, b = blocks[start], blocks[end]
+    p = _edge_point(a, via[0] if via else (b.x, b.y))
+    q = _edge_point(b, via[-1] if via else (a.x, a.y))
+    points = [p, *via, q]
+    for u, v in zip(points[:-2], points[1:-1], strict=True):
+        ax.plot([u[0], v[0]], [u[1], v[1]], color=INK, linewidth=1.0)
+    ax.add_patch(FancyArrowPatch(points[-2], q, arrowstyle="-|>", mutation_scale=10,
+                                 color=INK, linewidth=1.0, shrinkA=0, shrinkB=0))
+    if label:
+        # the label sits on the longest segment
+        u, v = max(zip(points[:-1], points[1:], strict=True),
+                   key=lambda s: np.hypot(s[1][0] - s[0][0], s[1][1] - s[0][1]))
+        ax.text((u[0] + v[0]) / 2, (u[1] + v[1]) / 2 + 0.06, label, fontsize=FONT_PT,
+                ha="center", va="bottom", color="#7f1d1d",
+                bbox={"facecolor": "white", "edgecolor": "none", "pad": 0.5})
+
+
+def _terminal(ax: Axes, terminal: Terminal) -> None:
+    """An input or output arrow, labelled above its free end (see :data:`Terminal`)."""
+    start, end, label, kind = terminal
+    ax.annotate("", xy=end, xytext=start,
+                arrowprops={"arrowstyle": "-|>", "color": INK, "linewidth": 1.0})
+    free, other = (start, end) if kind == "input" else (end, start)
+    ax.text(free[0], free[1] + 0.12, label, fontsize=FONT_PT, va="bottom",
+            ha="left" if other[0] > free[0] else "right")
 
 
 # --- Chapter 4: the control block diagrams ---------------------------------------------------
@@ -108,6 +147,9 @@ def _number(value: float, digits: int) -> str:
     return text
 
 
+_SUPERSCRIPTS = str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
 def _poly(coefficients: np.ndarray, variable: str, digits: int) -> str:
     coefficients = np.trim_zeros(np.atleast_1d(np.squeeze(coefficients)), "f")
     order = coefficients.size - 1
@@ -121,14 +163,15 @@ def _poly(coefficients: np.ndarray, variable: str, digits: int) -> str:
             value = ""
         elif power:
             value += " "
-        term = value + ("" if power == 0 else variable if power == 1 else f"{variable}²")
+        term = value + ("" if power == 0 else variable if power == 1
+                        else variable + str(power).translate(_SUPERSCRIPTS))
         terms.append(("- " if c < 0 else "+ ") + term)
     text = " ".join(terms) or "0"
     return text[2:] if text.startswith("+ ") else "-" + text[2:]
 
 
 def tf_text(sys: ct.TransferFunction, digits: int = 4, factored: bool = False) -> str:
-    """A SISO transfer function of order at most 2 as one line of text, in powers of ``s``
+    """A SISO transfer function as one line of text, in powers of ``s``
     (or ``z``) with coefficients to ``digits`` significant figures; ``factored`` writes it
     as gain, zeros and poles, ``K (s - z) / (s - p)``."""
     variable = "z" if sys.isdtime(strict=True) else "s"
@@ -154,77 +197,68 @@ def tf_text(sys: ct.TransferFunction, digits: int = 4, factored: bool = False) -
 def control_outline(ax: Axes | None = None, title: str = "") -> Axes:
     """Fig. 4.1: trajectory generator, controller, PWM power amplifier, DC motor, sensor."""
     blocks = {
-        "traj": Block(0, 2, "trajectory generator\n(§2.9)"),
-        "ctrl": Block(3.2, 2, "joint controller"),
-        "amp": Block(6.4, 2, "power amplifier\nPWM, gain k_a"),
-        "motor": Block(9.6, 2, "geared DC motor\n(the plant)"),
-        "sensor": Block(6.4, 0.3, "position sensor"),
+        "traj": Block(1.0, 2, "trajectory\ngenerator (§2.9)", width=2.0),
+        "ctrl": Block(3.85, 2, "joint\ncontroller", width=1.5),
+        "amp": Block(6.7, 2, "power amplifier\nPWM, gain k_a", width=2.0),
+        "motor": Block(9.8, 2, "geared DC motor\n(the plant)", width=2.0),
+        "sensor": Block(6.7, 0.3, "position sensor", width=2.0),
     }
     links: list[Link] = [("traj", "ctrl", "θ, θ̇, θ̈"), ("ctrl", "amp", "v_in"),
-                         ("amp", "motor", "v_a"), ("motor", "sensor", "θ", [(9.6, 0.3)]),
-                         ("sensor", "ctrl", "θ measured", [(3.2, 0.3)])]
+                         ("amp", "motor", "v_a"), ("motor", "sensor", "θ", [(9.8, 0.3)]),
+                         ("sensor", "ctrl", "θ measured", [(3.85, 0.3)])]
     return draw_blocks(blocks, links, ax, title)
 
 
 def drive_model(drive: Drive, amplifier_gain: float = 1.0, ax: Axes | None = None,
                 title: str = "") -> Axes:
     """Fig. 4.2: the drive of Eq. (64)–(86) with an integrator for the angle, every gain taken
-    from ``drive`` (the parameters the book computes with)."""
+    from ``drive`` (the parameters the book computes with).  Two rows: the electrical part
+    from left to right, the mechanical part back from right to left, the back-EMF between."""
     p = drive.params
+    top, middle, bottom = 3.6, 2.45, 1.2
     blocks = {
-        "amp": Block(0, 2, f"k_a = {amplifier_gain:g}", width=1.3),
-        "sum_v": _sum(1.5, 2),
-        "elec": Block(4.5, 2, f"1 / (L_a s + R_a)\nL_a = {p.L_a * 1e6:.3g} µH\n"
-                              f"R_a = {p.R_a:.3g} Ω", width=2.9, height=1.2),
-        "torque": Block(7.7, 2, f"k_m\n{_number(p.k_m, 4)} V·s", width=1.7, height=1.2),
-        "mech": Block(11.1, 2, f"1 / (J_t s + B_t)\nJ_t = {_number(drive.J_t, 4)} kg·m²\n"
-                              f"B_t = {_number(drive.B_t, 3)} N·m·s", width=3.3, height=1.2),
-        "gear": Block(14.6, 2, f"1 / K_r\nK_r = {p.K_r:g}", width=1.7, height=1.2),
-        "int": Block(16.75, 2, "1 / s", width=1.0),
-        "emf": Block(7.7, 0.2, f"k_m (back-EMF)\n{_number(p.k_m, 4)} V·s", width=2.6, height=0.9),
+        "amp": Block(1.45, top, f"k_a = {amplifier_gain:g}", width=1.2),
+        "sum_v": _sum(2.9, top),
+        "elec": Block(5.45, top, f"1 / (L_a s + R_a)\nL_a = {p.L_a * 1e6:.3g} µH\n"
+                                f"R_a = {p.R_a:.3g} Ω", width=2.2, height=1.1),
+        "torque": Block(8.4, top, f"k_m\n{_number(p.k_m, 4)} V·s", width=1.6, height=1.1),
+        "mech": Block(8.6, bottom, f"1 / (J_t s + B_t)\nJ_t = {_number(drive.J_t, 4)} kg·m²\n"
+                                   f"B_t = {_number(drive.B_t, 3)} N·m·s", width=2.5, height=1.1),
+        "gear": Block(5.4, bottom, f"1 / K_r\nK_r = {p.K_r:g}", width=1.6, height=1.1),
+        "int": Block(3.2, bottom, "1 / s", width=0.9),
+        "emf": Block(5.2, middle, f"k_m (back-EMF)\n{_number(p.k_m, 4)} V·s", width=2.4,
+                     height=0.8),
     }
     links: list[Link] = [("amp", "sum_v", ""), ("sum_v", "elec", "v_a − v_b"),
-             ("elec", "torque", "I_a"), ("torque", "mech", "τ_m"), ("mech", "gear", "ω_m"),
-             ("gear", "int", "ω"),
-             ("mech", "emf", "", [(13.25, 2.0), (13.25, 0.2)]),
-             ("emf", "sum_v", "−v_b", [(1.5, 0.2)])]
-    ax = draw_blocks(blocks, links, ax, title)
-    _terminal(ax, (-1.5, 2), (-0.65, 2), "v_in", "left")
-    _terminal(ax, (17.25, 2), (18.1, 2), "θ", "right")
-    return ax
-
-
-def _terminal(ax: Axes, start: tuple[float, float], end: tuple[float, float], label: str,
-              side: str) -> None:
-    """An input or output arrow of a diagram, labelled at its free end."""
-    ax.annotate("", xy=end, xytext=start,
-                arrowprops={"arrowstyle": "-|>", "color": INK, "linewidth": 1.0})
-    x, y = (start if side == "left" else end)
-    ax.text(x, y + 0.12, label, fontsize=8, ha="left" if side == "left" else "right",
-            va="bottom")
-    left, right = ax.get_xlim()
-    ax.set_xlim(min(left, start[0] - 0.2), max(right, end[0] + 0.2))
+             ("elec", "torque", "I_a"), ("torque", "mech", "τ_m", [(10.4, top), (10.4, bottom)]),
+             ("mech", "gear", "ω_m"), ("gear", "int", "ω"),
+             ("mech", "emf", "", [(6.9, bottom), (6.9, middle)]),
+             ("emf", "sum_v", "−v_b", [(2.9, middle)])]
+    terminals: list[Terminal] = [((0.0, top), (0.85, top), "v_in", "input"),
+                                 ((2.75, bottom), (1.4, bottom), "θ", "output")]
+    return draw_blocks(blocks, links, ax, title, terminals)
 
 
 def dynamic_compensation(ax: Axes | None = None, title: str = "") -> Axes:
     """Fig. 4.5: the cascade with a computed-torque feed-forward from the trajectory through
     the recursive Newton–Euler inverse dynamics (Eq. (36)); not implemented in the thesis."""
     blocks = {
-        "traj": Block(0, 2.2, "trajectory\ngenerator"),
-        "sum_p": _sum(2.1, 2.2),
-        "pos": Block(3.9, 2.2, "position\ncontroller C_2", width=2.0),
-        "sum_w": _sum(5.9, 2.2),
-        "vel": Block(7.6, 2.2, "velocity\ncontroller C_1", width=2.0),
-        "sum_t": _sum(9.4, 2.2),
-        "plant": Block(11.2, 2.2, "drive and link\n(Eq. (36), (84))", width=2.2),
-        "rne": Block(7.6, 4.0, "inverse dynamics\n(recursive Newton–Euler)", width=3.2),
+        "traj": Block(0.9, 4.0, "trajectory\ngenerator", width=1.8),
+        "sum_p": _sum(0.9, 2.2),
+        "pos": Block(2.55, 2.2, "position\ncontroller C_2", width=1.7),
+        "sum_w": _sum(4.6, 2.2),
+        "vel": Block(6.3, 2.2, "velocity\ncontroller C_1", width=1.7),
+        "sum_t": _sum(7.95, 2.2),
+        "plant": Block(9.45, 2.2, "drive and link\n(Eq. (36), (84))", width=1.9),
+        "rne": Block(5.6, 4.0, "inverse dynamics\n(recursive\nNewton–Euler)", width=2.6,
+                     height=1.1),
     }
-    links: list[Link] = [("traj", "sum_p", "θ_d"), ("sum_p", "pos", ""), ("pos", "sum_w", "ω_cmd"),
-             ("sum_w", "vel", ""), ("vel", "sum_t", ""), ("sum_t", "plant", ""),
-             ("traj", "rne", "θ_d, θ̇_d, θ̈_d", [(0, 4.0)]),
-             ("rne", "sum_t", "τ_ff", [(9.4, 4.0)]),
-             ("plant", "sum_w", "−ω", [(12.7, 2.2), (12.7, 0.9), (5.9, 0.9)]),
-             ("plant", "sum_p", "−θ", [(13.1, 2.2), (13.1, 0.3), (2.1, 0.3)])]
+    links: list[Link] = [("traj", "sum_p", "θ_d"), ("sum_p", "pos", ""),
+             ("pos", "sum_w", "ω_cmd"), ("sum_w", "vel", ""), ("vel", "sum_t", ""),
+             ("sum_t", "plant", ""), ("traj", "rne", "θ_d, θ̇_d, θ̈_d"),
+             ("rne", "sum_t", "τ_ff", [(7.95, 4.0)]),
+             ("plant", "sum_w", "−ω", [(10.7, 2.2), (10.7, 0.9), (4.6, 0.9)]),
+             ("plant", "sum_p", "−θ", [(11.0, 2.2), (11.0, 0.3), (0.9, 0.3)])]
     return draw_blocks(blocks, links, ax, title)
 
 
@@ -232,16 +266,15 @@ def velocity_loop(controller: ct.TransferFunction, plant: ct.TransferFunction,
                   ax: Axes | None = None, title: str = "") -> Axes:
     """Fig. 4.6: the velocity loop, ``controller`` (C_1, Eq. (96)) around ``plant`` (G_ω)."""
     blocks = {
-        "sum": _sum(1.2, 2),
-        "ctrl": Block(4.0, 2, "C_1(s) =\n" + tf_text(controller, factored=True), width=3.4),
-        "plant": Block(8.4, 2, "G_ω(s) =\n" + tf_text(plant), width=4.2),
+        "sum": _sum(1.25, 2),
+        "ctrl": Block(3.45, 2, "C_1(s) =\n" + tf_text(controller, factored=True), width=2.7),
+        "plant": Block(7.55, 2, "G_ω(s) =\n" + tf_text(plant), width=4.2),
     }
     links: list[Link] = [("sum", "ctrl", ""), ("ctrl", "plant", "v_a"),
-             ("plant", "sum", "−ω", [(11.0, 2.0), (11.0, 0.7), (1.2, 0.7)])]
-    ax = draw_blocks(blocks, links, ax, title)
-    _terminal(ax, (-0.4, 2), (0.95, 2), "ω_ref", "left")
-    _terminal(ax, (10.5, 2), (11.9, 2), "ω", "right")
-    return ax
+             ("plant", "sum", "−ω", [(10.1, 2.0), (10.1, 0.7), (1.25, 0.7)])]
+    terminals: list[Terminal] = [((0.0, 2), (1.0, 2), "ω_ref", "input"),
+                                 ((9.65, 2), (10.7, 2), "ω", "output")]
+    return draw_blocks(blocks, links, ax, title, terminals)
 
 
 def position_loop(controller: ct.TransferFunction, inner: ct.TransferFunction,
@@ -250,14 +283,13 @@ def position_loop(controller: ct.TransferFunction, inner: ct.TransferFunction,
     loop ``inner`` and an integrator (together G_θ, Eq. (97))."""
     blocks = {
         "sum": _sum(1.2, 2),
-        "ctrl": Block(3.2, 2, "C_2(s) =\n" + tf_text(controller, digits=5), width=2.0),
-        "inner": Block(6.9, 2, "closed velocity loop (Fig. 4.6)\n" + tf_text(inner),
-                       width=4.6, height=1.1),
-        "int": Block(10.3, 2, "1 / s", width=1.0),
+        "ctrl": Block(2.6, 2, "C_2(s) =\n" + tf_text(controller, digits=5), width=1.3),
+        "inner": Block(6.6, 2, "closed velocity loop (Fig. 4.6)\n"
+                       + tf_text(inner).replace(") / (", ") /\n("), width=4.7, height=1.2),
+        "int": Block(9.7, 2, "1 / s", width=0.8),
     }
     links: list[Link] = [("sum", "ctrl", ""), ("ctrl", "inner", "ω_cmd"), ("inner", "int", "ω"),
-             ("int", "sum", "−θ", [(11.4, 2.0), (11.4, 0.6), (1.2, 0.6)])]
-    ax = draw_blocks(blocks, links, ax, title)
-    _terminal(ax, (-0.4, 2), (0.95, 2), "θ_ref", "left")
-    _terminal(ax, (10.8, 2), (12.1, 2), "θ", "right")
-    return ax
+             ("int", "sum", "−θ", [(10.5, 2.0), (10.5, 0.6), (1.2, 0.6)])]
+    terminals: list[Terminal] = [((0.0, 2), (0.95, 2), "θ_ref", "input"),
+                                 ((10.1, 2), (10.9, 2), "θ", "output")]
+    return draw_blocks(blocks, links, ax, title, terminals)
