@@ -41,7 +41,7 @@ Link = tuple[str, str, str] | tuple[str, str, str, Sequence[tuple[float, float]]
 Terminal = tuple[tuple[float, float], tuple[float, float], str, str]
 INK = "#33415c"
 #: Inches per diagram unit of a diagram drawn in its own figure: at FONT_PT a 2.2-unit box holds
-#: a line of about 20 characters, and a diagram 11.4 units wide fills the book's column.
+#: a line of about 20 characters, and a diagram 11.8 units wide fills the book's column.
 SCALE = 0.55
 FONT_PT = MIN_FONT_PT
 MARGIN = 0.3

@@ -37,9 +37,9 @@ COLORS = {"thesis": "#1f77b4", "ours": "#d62728", "measured": "#2ca02c", "simula
           "limit": "#7f7f7f"}
 
 
-#: The widest figure, in inches at FIGURE_DPI: 660 CSS pixels, within the book's text column
+#: The widest figure, in inches at FIGURE_DPI: 650 CSS pixels, within the book's text column
 #: (672 px in a 1280 px wide window), so that no figure is shrunk to fit.
-COLUMN_WIDTH = 6.6
+COLUMN_WIDTH = 6.5
 FIGURE_DPI = 100
 #: The book's images have this many times the pixels they are shown with (high-DPI screens).
 HIDPI = 2
@@ -77,6 +77,9 @@ def setup_notebook() -> None:
     })
     shell = get_ipython()
     if shell is not None:
+        # The inline backend installs its own formatter when it is loaded, which is at the
+        # first figure: load it now, so that the book's formatter replaces it.
+        plt.switch_backend(mpl.get_backend())
         formatters = shell.display_formatter.formatters
         for mime in ("image/svg+xml", "image/jpeg", "application/pdf"):
             formatters[mime].pop(Figure, None)
@@ -100,7 +103,7 @@ def figure_png(fig: Figure) -> tuple[str, dict[str, int]] | None:
     dpi = HIDPI * fig.dpi
     smallest = smallest_font_pt(fig) * dpi / 72
     buffer = BytesIO()
-    fig.canvas.print_figure(buffer, format="png", dpi=dpi, bbox_inches="tight",
+    fig.canvas.print_figure(buffer, format="png", dpi=dpi, bbox_inches="tight", pad_inches=0.05,
                             facecolor=fig.get_facecolor(), edgecolor=fig.get_edgecolor(),
                             metadata={SMALLEST_TEXT_KEY: f"{smallest:.2f}"})
     png = buffer.getvalue()
@@ -243,7 +246,7 @@ def surface_pair(x_deg: np.ndarray, y_deg: np.ndarray,
                  cmap: str = "viridis") -> None:
     """Two surfaces side by side over the same joint grid (the loading plots of Figs 2.3–2.5):
     ``surfaces`` maps each z-axis label (with its unit) to its values on ``(x_deg, y_deg)``."""
-    fig = plt.figure(figsize=(10, 4.2))
+    fig = plt.figure(figsize=column_figsize(3.4))
     for k, (label, values) in enumerate(surfaces.items()):
         ax = fig.add_subplot(1, len(surfaces), k + 1, projection="3d")
         ax.plot_surface(x_deg, y_deg, values, cmap=cmap, linewidth=0)
