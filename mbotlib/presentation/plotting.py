@@ -75,6 +75,9 @@ def setup_notebook() -> None:
         "legend.frameon": False,
         "svg.hashsalt": "mbot-book",
     })
+    # python-control's plots take their own font sizes (its legends are "x-small", 6.9 pt)
+    ct.rcParams.update({"axes.labelsize": 10, "axes.titlesize": 10, "figure.titlesize": 10,
+                        "legend.fontsize": 9, "xtick.labelsize": 9, "ytick.labelsize": 9})
     shell = get_ipython()
     if shell is not None:
         # The inline backend installs its own formatter when it is loaded, which is at the
@@ -95,7 +98,7 @@ def smallest_font_pt(fig: Figure) -> float:
 
 def figure_png(fig: Figure) -> tuple[str, dict[str, int]] | None:
     """``fig`` as the book shows it: a PNG (base64) of HIDPI x FIGURE_DPI, cropped to what is
-    drawn, with the display ``width`` and ``height`` (CSS pixels) as its metadata and its
+    drawn, with its display ``width`` (CSS pixels) as its metadata and its
     smallest text, in image pixels, recorded under SMALLEST_TEXT_KEY (the browser test
     checks it as shown).  ``None`` for a figure with nothing drawn, as IPython's own."""
     if not fig.axes and not fig.lines:
@@ -107,8 +110,9 @@ def figure_png(fig: Figure) -> tuple[str, dict[str, int]] | None:
                             facecolor=fig.get_facecolor(), edgecolor=fig.get_edgecolor(),
                             metadata={SMALLEST_TEXT_KEY: f"{smallest:.2f}"})
     png = buffer.getvalue()
-    width, height = int.from_bytes(png[16:20], "big"), int.from_bytes(png[20:24], "big")
-    return b64encode(png).decode("ascii"), {"width": width // HIDPI, "height": height // HIDPI}
+    width = int.from_bytes(png[16:20], "big")  # the IHDR chunk
+    # no height: a narrow window scales the image down with its aspect ratio kept
+    return b64encode(png).decode("ascii"), {"width": width // HIDPI}
 
 
 def equation_label(number: int) -> str:
@@ -246,7 +250,9 @@ def surface_pair(x_deg: np.ndarray, y_deg: np.ndarray,
                  cmap: str = "viridis") -> None:
     """Two surfaces side by side over the same joint grid (the loading plots of Figs 2.3–2.5):
     ``surfaces`` maps each z-axis label (with its unit) to its values on ``(x_deg, y_deg)``."""
-    fig = plt.figure(figsize=column_figsize(3.4))
+    # constrained layout does not see a 3-D axis's labels: laid out by hand, inside the figure
+    fig = plt.figure(figsize=column_figsize(3.4), layout="none")
+    fig.subplots_adjust(left=0.0, right=0.92, bottom=0.04, top=1.0, wspace=0.25)
     for k, (label, values) in enumerate(surfaces.items()):
         ax = fig.add_subplot(1, len(surfaces), k + 1, projection="3d")
         ax.plot_surface(x_deg, y_deg, values, cmap=cmap, linewidth=0)

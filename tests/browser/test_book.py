@@ -97,7 +97,8 @@ _COLLECT = """async () => {
       const caption = figure && figure.querySelector('figcaption .caption-text');
       const box = getComputedStyle(i.parentElement);
       return {src: i.src, alt: i.alt, natural: i.naturalWidth,
-              intended: Number(i.getAttribute('width')) || i.naturalWidth,
+              intended: parseFloat(i.style.width) || Number(i.getAttribute('width'))
+                        || i.naturalWidth,
               shown: i.getBoundingClientRect().width,
               column: i.parentElement.clientWidth - parseFloat(box.paddingLeft)
                       - parseFloat(box.paddingRight),
