@@ -36,7 +36,18 @@ def test_figure_png_is_hidpi_shown_at_the_figure_size_and_records_its_smallest_t
     assert 380 <= metadata["width"] <= 420  # 4 in at 100 dpi, cropped to what is drawn
     recorded = float(png.info[plotting.SMALLEST_TEXT_KEY])
     assert recorded == pytest.approx(6 * plotting.HIDPI * plotting.FIGURE_DPI / 72, abs=0.01)
+    assert png.info[plotting.UNITLESS_AXES_KEY] == ""
     assert plotting.figure_png(plt.figure()) is None
+
+
+def test_axes_without_units_are_named():
+    fig, (top, bottom) = plt.subplots(2, 1, sharex=True)
+    top.set(ylabel="angle")  # no unit
+    bottom.set(xlabel="time [s]", ylabel="error [-]")
+    fig.canvas.draw()
+    assert plotting.axes_without_units(fig) == ["axes 1 y: 'angle'"]
+    _, metadata = plotting.figure_png(fig)
+    assert metadata["width"] <= plotting.COLUMN_WIDTH * plotting.FIGURE_DPI + 12
 
 
 def test_the_notebook_style_is_legible_at_the_column_width():

@@ -13,6 +13,7 @@ pixels, for high-DPI screens, shown at the figure's size, that records its small
 from __future__ import annotations
 
 import math
+import re
 from base64 import b64encode
 from collections.abc import Iterable
 from fractions import Fraction
@@ -45,8 +46,10 @@ FIGURE_DPI = 100
 HIDPI = 2
 #: The smallest font of any text in a figure: 8 pt at FIGURE_DPI is 11.1 CSS pixels.
 MIN_FONT_PT = 8.0
-#: The PNG text chunk in which figure_png records the smallest text, in image pixels.
+#: The PNG text chunks in which figure_png records the smallest text, in image pixels, and
+#: the axes that show tick labels without a unit in their label (``"[...]"``).
 SMALLEST_TEXT_KEY = "mbot:smallest-text-px"
+UNITLESS_AXES_KEY = "mbot:axes-without-units"
 
 
 def column_figsize(height: float) -> tuple[float, float]:
@@ -96,19 +99,41 @@ def smallest_font_pt(fig: Figure) -> float:
     return float(min(sizes, default=math.inf))
 
 
+def axes_without_units(fig: Figure) -> list[str]:
+    """Each axis of ``fig`` that shows tick labels but no unit in its label, as
+    ``"axes 1 x: 'time'"``; call it on a drawn figure."""
+    out = []
+    for number, ax in enumerate(fig.axes, start=1):
+        if not (ax.get_visible() and ax.axison):
+            continue
+        for name in ("x", "y", "z"):
+            axis = getattr(ax, f"{name}axis", None)
+            if axis is None or not axis.get_visible():
+                continue
+            shown = [t for t in axis.get_ticklabels() if t.get_visible() and t.get_text()]
+            label = axis.get_label_text()
+            if shown and not re.search(r"\[[^\]]+\]", label):
+                out.append(f"axes {number} {name}: {label!r}")
+    return out
+
+
 def figure_png(fig: Figure) -> tuple[str, dict[str, int]] | None:
     """``fig`` as the book shows it: a PNG (base64) of HIDPI x FIGURE_DPI, cropped to what is
-    drawn, with its display ``width`` (CSS pixels) as its metadata and its
-    smallest text, in image pixels, recorded under SMALLEST_TEXT_KEY (the browser test
-    checks it as shown).  ``None`` for a figure with nothing drawn, as IPython's own."""
+    drawn, with its display ``width`` (CSS pixels) as its metadata, that records its smallest
+    text, in image pixels, and its axes without units under SMALLEST_TEXT_KEY and
+    UNITLESS_AXES_KEY (the browser test checks both as shown).  ``None`` for a figure with
+    nothing drawn, as IPython's own."""
     if not fig.axes and not fig.lines:
         return None
     dpi = HIDPI * fig.dpi
     smallest = smallest_font_pt(fig) * dpi / 72
+    fig.canvas.draw()  # the tick labels
+    unitless = "; ".join(axes_without_units(fig))
     buffer = BytesIO()
     fig.canvas.print_figure(buffer, format="png", dpi=dpi, bbox_inches="tight", pad_inches=0.05,
                             facecolor=fig.get_facecolor(), edgecolor=fig.get_edgecolor(),
-                            metadata={SMALLEST_TEXT_KEY: f"{smallest:.2f}"})
+                            metadata={SMALLEST_TEXT_KEY: f"{smallest:.2f}",
+                                      UNITLESS_AXES_KEY: unitless})
     png = buffer.getvalue()
     width = int.from_bytes(png[16:20], "big")  # the IHDR chunk
     # no height: a narrow window scales the image down with its aspect ratio kept

@@ -43,7 +43,7 @@ from playwright.sync_api import (
 )
 from sphinx_external_toc.parsing import parse_toc_yaml
 
-from mbotlib.presentation.plotting import HIDPI, SMALLEST_TEXT_KEY
+from mbotlib.presentation.plotting import HIDPI, SMALLEST_TEXT_KEY, UNITLESS_AXES_KEY
 
 ROOT = Path(__file__).resolve().parents[2]
 HTML = ROOT / "_build" / "html"
@@ -284,7 +284,7 @@ def figure_problems(figures: list[dict], origin: str) -> list[str]:
     at its intended width (not shrunk into the column) from an image of ``HIDPI`` times as
     many pixels, whose smallest text (recorded in the PNG by the book's figure formatter,
     :func:`mbotlib.presentation.plotting.figure_png`) is at least ``MIN_TEXT_PX`` CSS pixels
-    as shown."""
+    as shown, and whose every axis with tick labels has a unit."""
     out = []
     for figure in figures:
         name = urlsplit(figure["src"]).path.rsplit("/", 1)[-1][:12]
@@ -300,14 +300,17 @@ def figure_problems(figures: list[dict], origin: str) -> list[str]:
             out.append(f"figure {name}: {figure['natural']} px for {figure['shown']:.0f} px "
                        f"shown (under {HIDPI}x for high-DPI screens)")
         target = _local_target(figure["src"], origin)
-        recorded = None
+        recorded, unitless = None, None
         if target is not None and target[0].suffix == ".png" and target[0].is_file():
             with Image.open(target[0]) as png:
                 recorded = png.info.get(SMALLEST_TEXT_KEY)
+                unitless = png.info.get(UNITLESS_AXES_KEY)
         if recorded is None:
             out.append(f"figure {name}: no record of its text size (not drawn by the book's "
                        f"figure formatter)")
             continue
+        if unitless:
+            out.append(f"figure {name}: axes without a unit: {unitless}")
         text_px = float(recorded) * figure["shown"] / max(figure["natural"], 1)
         if text_px < MIN_TEXT_PX:
             out.append(f"figure {name}: smallest text {text_px:.1f} px as shown "
