@@ -5,8 +5,9 @@ For every page: no console errors or uncaught exceptions; no request leaves loca
 one is blocked and reported); every local link, image, script and stylesheet resolves, with
 its ``#fragment``; every image has loaded; MathJax has typeset every formula and no raw
 ``$$`` is left; each figure the notebook draws (a cell with ``plt.show()``) has an image, and
-each 3-D scene (``viz.show_in_book``) a meshcat viewer with its canvas.  A screenshot of each
-page goes to ``_build/screenshots/``.
+each 3-D scene (``viz.show_in_book``) a meshcat viewer with its canvas; each figure is
+captioned, takes its alt text from the caption and is legible as shown (``figure_problems``).
+A screenshot of each page goes to ``_build/screenshots/``.
 
 Built for a loaded, shared 2-core CI machine: the pages are served by a threaded HTTP server in
 its own process (it never waits for this one); external requests are refused by the browser's
