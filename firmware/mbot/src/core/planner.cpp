@@ -22,18 +22,6 @@ Error check_target(const State& s, uint8_t joint, int32_t mdeg, Rejection& why) 
   return Error::JointLimit;
 }
 
-// The holds a stop left (up to six joints), taken with the tick excluded.  Together with the
-// rest of a move's first critical section they can outlast the tick's spin (10 us of jitter
-// under the hostile traffic of tests/test_firmware_safety.py, seeds 400 and 404, on the
-// redesign's build), so the default build takes them in a section of their own; the thesis's
-// build keeps the one section it was measured with in Chapters 5 and 6 (its margin there:
-// 14 us).
-#if defined(MBOT_CONTROLLER_THESIS)
-constexpr bool kHoldsInOwnSection = false;
-#else
-constexpr bool kHoldsInOwnSection = true;
-#endif
-
 // Motion is refused while a fault or the stop is latched (checked with the tick excluded).
 Error motion_refused(const State& s) {
   if (s.sensor_faults) return Error::SensorFault;
@@ -85,20 +73,19 @@ Error move(State& s, const int32_t* targets_mdeg, uint8_t first, uint8_t count, 
   {
     // The move starts where the references are now.  It replaces a streamed trajectory (the
     // other joints stop there too) and adds to a step move in progress (the other joints keep
-    // their targets).  (Short: it delays the tick's entry, which the spin absorbs.)
-    if (kHoldsInOwnSection) {
-      CriticalSection hold;
-      stepper::complete_hold(s);
-    }
+    // their targets).  (Short: it delays the tick's entry, which the spin absorbs; so the
+    // pending holds are taken before it, one joint at a time, and the references read after.)
+    stepper::complete_hold(s);
     CriticalSection guard;
-    if (!kHoldsInOwnSection) stepper::complete_hold(s);
     const Error refused = motion_refused(s);
     if (refused != Error::None) return refused;
     before = s.epoch;
     cancel(s);
-    for (uint8_t j = 0; j < kJoints; ++j) start[j] = s.joint[j].step.target_sub_counts();
     epoch = s.epoch;
   }
+  // From here the tick leaves the references alone (no stream runs, no hold is pending) until
+  // a stop, a fault or a reset, which change the epoch that the publication below checks.
+  for (uint8_t j = 0; j < kJoints; ++j) start[j] = s.joint[j].step.target_sub_counts();
   const bool after_move = s.planned_move && before == s.planned_epoch;  // (the main loop's own)
   for (uint8_t j = 0; j < kJoints; ++j) {
     end[j] = after_move ? s.stream_end[j] : start[j];
@@ -186,23 +173,18 @@ Error queue_segment(State& s, const int32_t* end_mdeg, int32_t duration_millis, 
   // stream (stop, fault, reset) or before anything was planned, the references.
   int32_t start[kJoints];
   uint8_t epoch;
+  stepper::complete_hold(s);
   {
-    if (kHoldsInOwnSection) {
-      CriticalSection hold;
-      stepper::complete_hold(s);
-    }
     CriticalSection guard;
-    if (!kHoldsInOwnSection) stepper::complete_hold(s);
     const Error refused = motion_refused(s);
     if (refused != Error::None) return refused;
     if (static_cast<uint8_t>(s.head - s.tail) >= kSegmentQueueLength) return Error::QueueFull;
     epoch = s.epoch;
-    if (epoch != s.planned_epoch) {
-      for (uint8_t j = 0; j < kJoints; ++j) start[j] = s.joint[j].step.target_sub_counts();
-    }
   }
-  if (epoch == s.planned_epoch) {
-    for (uint8_t j = 0; j < kJoints; ++j) start[j] = s.stream_end[j];
+  // (Another epoch than the last plan's: the tick has discarded its stream, and it leaves the
+  // references alone until the next stop, fault or reset, which the publication checks.)
+  for (uint8_t j = 0; j < kJoints; ++j) {
+    start[j] = epoch == s.planned_epoch ? s.stream_end[j] : s.joint[j].step.target_sub_counts();
   }
   Segment& slot = s.queue[s.head & kQueueMask];  // not visible to the tick until published
   for (uint8_t j = 0; j < kJoints; ++j) {
