@@ -189,7 +189,7 @@ results:
   unit: us
   kind: upper-bound
   target: 200
-  ours: 182.69
+  ours: 182.75
   tolerance:
     abs: 0
   regression:
