@@ -14,9 +14,15 @@ class CriticalSection {
 }  // namespace mbot
 #else
 namespace mbot {
+// (The host has no interrupts.  A test may set interrupt_point to run one where an interrupt
+// could, on entry to each critical section, to drive the tick's interleavings with the main
+// loop deterministically.)
+extern void (*interrupt_point)();
 class CriticalSection {
  public:
-  CriticalSection() {}
+  CriticalSection() {
+    if (interrupt_point) interrupt_point();
+  }
 };
 }  // namespace mbot
 #endif

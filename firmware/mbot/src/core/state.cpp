@@ -1,5 +1,6 @@
 #include "state.h"
 
+#include "critical.h"
 #include "stepper.h"
 
 namespace mbot {
@@ -18,6 +19,10 @@ int32_t scale_rounded(int32_t value, int32_t numerator, int32_t denominator) {
   return negative ? -static_cast<int32_t>(scaled) : static_cast<int32_t>(scaled);
 }
 }  // namespace
+
+#ifndef __AVR__
+void (*interrupt_point)() = nullptr;
+#endif
 
 int32_t mdeg_to_sub_counts(int32_t mdeg) { return scale_rounded(mdeg, 65536, 5625); }
 int32_t sub_counts_to_mdeg(int32_t sub_counts) { return scale_rounded(sub_counts, 5625, 65536); }
