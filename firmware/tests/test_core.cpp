@@ -291,50 +291,53 @@ TEST(a_move_after_a_stop_and_resume_starts_where_the_joints_were_held) {
   // move is refused (error:12) or it starts from the holds: no joint's reference may jump.
   const double moved[6] = {11.25, 5.625, 5.625, 11.25, 11.25, 11.25};
   for (int k = 0; k < 6; ++k) g_frames[k] = sensor_frame(counts_of_degrees(moved[k]));
-  int entries = 0, proceeded = 0;
-  for (g_tick_at = 1; entries == 0 || g_tick_at <= entries; ++g_tick_at) {
-    Bench bench;
-    start_at(bench, kZero);
-    uint16_t dac[6];
-    CHECK_STR(bench.send("G3 a80 b40 c40 d80 e80 f80;"), "ok\r\n");
-    bench.ticks(40, kZero, dac);  // under way, the references far short of `moved`
-    bench.send("!~");
-    g_interrupted = &bench;
-    g_entries = 0;
-    interrupt_point = tick_at_one_entry;
-    const std::string reply = bench.send("G4 a1 b5;");
-    interrupt_point = nullptr;
-    if (entries == 0) entries = g_entries;
-    CHECK(g_entries >= g_tick_at);  // (the brake tick ran)
-    CHECK(reply == "ok\r\n" || reply == "error:12 stopped\r\n");
-    proceeded += reply == "ok\r\n";
-    // The joints run to the end of the plan, the sensors reading the held pose: no outer
-    // period's reference step beyond the profile's top speed, and each joint ends where it
-    // was held (joint 1 at 5 deg if the move ran).
-    int32_t previous[6];
-    for (int j = 0; j < 6; ++j) previous[j] = bench.state.joint[j].step.target_sub_counts();
-    int32_t largest_step = 0;
-    for (int i = 0; i < 1200; ++i) {
-      bench.ticks(1, moved, dac);
+  // (the last case: the brake tick after the reply, before the plan's first tick)
+  for (const char* command : {"G4 a1 b5;", "G7 a5 b5.625 c5.625 d11.25 e11.25 f11.25 g500;"}) {
+    int entries = 0, proceeded = 0;
+    for (g_tick_at = 1; entries == 0 || g_tick_at <= entries + 1; ++g_tick_at) {
+      Bench bench;
+      start_at(bench, kZero);
+      uint16_t dac[6];
+      CHECK_STR(bench.send("G3 a80 b40 c40 d80 e80 f80;"), "ok\r\n");
+      bench.ticks(40, kZero, dac);  // under way, the references far short of `moved`
+      bench.send("!~");
+      g_interrupted = &bench;
+      g_entries = 0;
+      interrupt_point = tick_at_one_entry;
+      const std::string reply = bench.send(command);
+      interrupt_point = nullptr;
+      if (entries == 0) entries = g_entries;
+      CHECK(reply == "ok\r\n" || reply == "error:12 stopped\r\n");
+      proceeded += reply == "ok\r\n";
+      // The joints run to the end of the plan, the sensors reading the held pose: after the
+      // stop's holds (within the outer period of its brake) no outer period's reference step
+      // beyond the profile's top speed, and each joint ends where it was held (joint 1 at 5 deg
+      // if the move ran).
+      int32_t previous[6];
+      for (int j = 0; j < 6; ++j) previous[j] = bench.state.joint[j].step.target_sub_counts();
+      int32_t largest_step = 0;
+      for (int i = 0; i < 1200; ++i) {
+        bench.ticks(1, moved, dac);
+        for (int j = 0; j < 6; ++j) {
+          const int32_t now = bench.state.joint[j].step.target_sub_counts();
+          if (i >= 2 * kOuterDivider) largest_step = std::max(largest_step, std::abs(now - previous[j]));
+          previous[j] = now;
+        }
+      }
+      if (largest_step > planner::kMoveSpeed * 1.02) {
+        std::printf("  %s brake tick at critical section %d: reference step %d sub-counts\n", command,
+                    g_tick_at, static_cast<int>(largest_step));
+      }
+      CHECK(largest_step <= planner::kMoveSpeed * 1.02);
       for (int j = 0; j < 6; ++j) {
-        const int32_t now = bench.state.joint[j].step.target_sub_counts();
-        if (i >= kOuterDivider) largest_step = std::max(largest_step, std::abs(now - previous[j]));
-        previous[j] = now;
+        const long mdeg = j == 0 && reply == "ok\r\n" ? 5000 : std::lround(moved[j] * 1000);
+        const int32_t held = mdeg_to_sub_counts(static_cast<int32_t>(mdeg));
+        CHECK_EQ(previous[j], held);
       }
     }
-    if (largest_step > planner::kMoveSpeed * 1.02) {
-      std::printf("  brake tick at critical section %d: reference step %d sub-counts per tick\n", g_tick_at,
-                  static_cast<int>(largest_step));
-    }
-    CHECK(largest_step <= planner::kMoveSpeed * 1.02);
-    for (int j = 0; j < 6; ++j) {
-      const int32_t held = j == 0 && reply == "ok\r\n" ? mdeg_to_sub_counts(5000) : mdeg_to_sub_counts(
-                                                                                        std::lround(moved[j] * 1000));
-      CHECK_EQ(previous[j], held);
-    }
+    CHECK(entries >= 2);
+    CHECK(proceeded > 0);  // (a stop that was resumed does not refuse every move that follows)
   }
-  CHECK(entries >= 2);
-  CHECK(proceeded > 0);  // (a stop that was resumed does not refuse every move that follows)
 }
 
 TEST(power_up_holds_the_measured_position_and_latches_a_limit_fault_outside) {

@@ -30,6 +30,17 @@ Error motion_refused(const State& s) {
   return Error::None;
 }
 
+// What a plan's first critical section finds of a stop (after stepper::complete_hold, which
+// takes the pending holds one joint per critical section of its own): nothing (Start::Plan);
+// holds pending again, because the tick took the brake of a stop byte and `~` meanwhile and
+// would rewrite the references the plan reads (Start::Hold: take them, then look again); or
+// that brake still to come, which would discard the plan (Start::Refused, error:12).
+enum class Start : uint8_t { Plan, Hold, Refused };
+Start stop_in_progress(const State& s) {
+  const uint8_t request = s.stop_request;
+  if (!request) return Start::Plan;
+  return request & kStopBrake ? Start::Refused : Start::Hold;
+}
 
 // A reference step (Q8 sub-counts per outer period) as a speed [mdeg/s]: x 5625/65536 x 312.5.
 uint32_t speed_mdeg_s(int32_t step) {
@@ -70,7 +81,7 @@ Error move(State& s, const int32_t* targets_mdeg, uint8_t first, uint8_t count, 
   }
   int32_t start[kJoints], end[kJoints], commanded[kJoints];
   uint8_t before, epoch;
-  {
+  for (;;) {
     // The move starts where the references are now.  It replaces a streamed trajectory (the
     // other joints stop there too) and adds to a step move in progress (the other joints keep
     // their targets).  (Short: it delays the tick's entry, which the spin absorbs; so the
@@ -79,9 +90,13 @@ Error move(State& s, const int32_t* targets_mdeg, uint8_t first, uint8_t count, 
     CriticalSection guard;
     const Error refused = motion_refused(s);
     if (refused != Error::None) return refused;
+    const Start start_now = stop_in_progress(s);
+    if (start_now == Start::Refused) return Error::Stopped;
+    if (start_now == Start::Hold) continue;
     before = s.epoch;
     cancel(s);
     epoch = s.epoch;
+    break;
   }
   // From here the tick leaves the references alone (no stream runs, no hold is pending) until
   // a stop, a fault or a reset, which change the epoch that the publication below checks.
@@ -173,13 +188,17 @@ Error queue_segment(State& s, const int32_t* end_mdeg, int32_t duration_millis, 
   // stream (stop, fault, reset) or before anything was planned, the references.
   int32_t start[kJoints];
   uint8_t epoch;
-  stepper::complete_hold(s);
-  {
+  for (;;) {
+    stepper::complete_hold(s);
     CriticalSection guard;
     const Error refused = motion_refused(s);
     if (refused != Error::None) return refused;
+    const Start start_now = stop_in_progress(s);
+    if (start_now == Start::Refused) return Error::Stopped;
+    if (start_now == Start::Hold) continue;
     if (static_cast<uint8_t>(s.head - s.tail) >= kSegmentQueueLength) return Error::QueueFull;
     epoch = s.epoch;
+    break;
   }
   // (Another epoch than the last plan's: the tick has discarded its stream, and it leaves the
   // references alone until the next stop, fault or reset, which the publication checks.)
