@@ -185,11 +185,12 @@ results:
   evidence: companion
 - id: r8.tick.worst
   source: Chapter 8, firmware in the loop
-  quantity: worst control tick under randomised hostile serial traffic, six seeds (redesign build)
+  quantity: worst control tick over every load measured (randomised hostile serial traffic, six seeds;
+    the fixed serial load; the critical-section script), redesign build
   unit: us
   kind: upper-bound
   target: 200
-  ours: 182.75
+  ours: 184.38
   tolerance:
     abs: 0
   regression:

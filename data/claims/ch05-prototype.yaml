@@ -75,7 +75,7 @@ claims:
   unit: us
   kind: upper-bound
   thesis: 800
-  ours: 198.562
+  ours: 198.812
   tolerance: {}
   status: reproduced
   evidence: companion

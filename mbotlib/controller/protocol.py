@@ -77,8 +77,10 @@ ERRORS: dict[int, ErrorCode] = {e.code: e for e in (
                                 "the joint and the limit, e.g. `(joint 4 upper 90.000)`"),
     ErrorCode(10, "line too long", "more than 96 bytes before the `;`"),
     ErrorCode(11, "missing ';'", "a command ended by CR or LF instead of `;`"),
-    ErrorCode(12, "stopped", "a motion command while the immediate stop is latched (or a G7 "
-                             "waiting for queue space when the stream is cancelled)"),
+    ErrorCode(12, "stopped", "a motion command while the immediate stop is latched, or before "
+                             "the control tick has braked for a stop byte that `~` already "
+                             "resumed (within 800 µs of it), or one the stop discarded while "
+                             "it was planned"),
     ErrorCode(13, "sensor fault", "a motion command while a sensor fault is latched"),
     ErrorCode(14, "input overflow", "received bytes of this line were lost"),
     ErrorCode(15, "limit fault", "a motion command while a joint's limit fault is latched"),

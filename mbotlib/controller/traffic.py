@@ -144,3 +144,21 @@ def tick_under_hostile_traffic(
         else:
             combined[key] = float(max(values))
     return combined, runs
+
+
+def longest_tick_over_loads(controller: str = "redesign") -> dict[str, float]:
+    """The longest control tick [µs] of the firmware built with ``controller``'s gains under
+    each load it is measured with: ``"hostile"`` (:func:`tick_under_hostile_traffic`),
+    ``"serial_load"`` (:func:`mbotlib.controller.sim.serial_load_script`) and
+    ``"critical_sections"`` (:func:`critical_section_script`); ``"all"`` is the longest of
+    them, the build's worst tick (the tick's code is the same under each, the main loop's
+    timing, and so which ticks meet which data, is not)."""
+    from .sim import run_script, serial_load_script
+
+    longest = {"hostile": tick_under_hostile_traffic(controller=controller)[0]["duration_max"]}
+    for name, script in (("serial_load", serial_load_script()),
+                         ("critical_sections", critical_section_script())):
+        run = run_script(script, quiet_ms=5, controller=controller)
+        longest[name] = run.tick_us()["duration_max"]
+    longest["all"] = max(longest.values())
+    return longest
