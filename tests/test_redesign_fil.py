@@ -4,38 +4,42 @@ whose inertia is drawn per joint over its workspace range.  Every joint settles 
 sensor count, with no limit cycle, and meets §4.1's position-loop requirement as Chapter 8
 reads it on the quantized plant (:func:`mbotlib.redesign.overshoot_and_settling`): settled into
 max(1 % of the step, 1 count) within t_s = 96 ms (Eq. (61)) of the end of the planned profile.
-"No overshoot" (zeta = 1, Eq. (62)), one count on this sensor, is missed by up to a third of a
-count at the end of profiled moves (Chapter 8): the check is OVERSHOOT_BOUND, the recorded worst."""
+"No overshoot" (zeta = 1, Eq. (62)), one count on this sensor, is a known miss (Chapter 8,
+r8.random.overshoot_max): the check holds the overshoot to KNOWN_OVERSHOOT_MISS, not to §4.1."""
 
 import numpy as np
 import pytest
 
-from mbotlib import claims, redesign, results
 from mbotlib.controller import fil
 
 PAIRS = 5
 SMALL = 5
-#: The overshoot the redesign is held to [counts]: the requirement is one count
-#: (redesign.OVERSHOOT_LIMIT), which a joint can pass by a third of a count at the end of a
-#: profiled move; the bound is the worst of the Chapter 8 notebook's random steps as recorded
-#: (r8.random.overshoot_max, "misses") and its regression bound.
-_RECORDED = results.load_results()["r8.random.overshoot_max"]
-OVERSHOOT_BOUND = max(redesign.OVERSHOOT_LIMIT, _RECORDED.ours + _RECORDED.regression["abs"])
+#: §4.1's targets as Chapter 8 reads them on the quantized plant, fixed here so that a worse
+#: re-recorded run cannot widen them: settling from the end of the profile (Eq. (61)) [s],
+#: final error [counts], peak-to-peak over the last second [counts].
+SETTLING_LIMIT = 96e-3
+FINAL_ERROR_LIMIT = 1.0
+PEAK_TO_PEAK_LIMIT = 2.0
+#: §4.1's "no overshoot" (Eq. (62)) is one count (redesign.OVERSHOOT_LIMIT) and is missed: the
+#: worst of Chapter 8's 96 random joint steps passes the target by 1.31 counts (one step of the
+#: 96). The check holds the overshoot to that known miss with a little margin [counts].
+KNOWN_OVERSHOOT_MISS = 1.4
 
 
 CASES = [("pair", seed) for seed in range(PAIRS)] + [("small", 100 + s) for s in range(SMALL)]
 
 
 @pytest.mark.parametrize(("kind", "seed"), CASES)
-def test_random_step_meets_the_targets_and_section_4_1(kind, seed):
+def test_random_step_settles_and_overshoots_within_the_recorded_miss_of_section_4_1(kind, seed):
+    """Settling, final error and peak-to-peak meet their targets; the overshoot stays within the
+    recorded miss of §4.1's no-overshoot requirement (KNOWN_OVERSHOOT_MISS)."""
     start, target, drives = fil.random_step(kind, np.random.default_rng(seed))
     result = fil.step_settling(start, target, duration=fil.RANDOM_STEP_DURATION[kind], window=1.0,
                                drives=drives)
-    settling_limit = claims.get("ch4.req.settling_outer").ours * 1e-3  # Eq. (61)
-    assert np.abs(result.final_error).max() <= 1.0, result.final_error
-    assert result.peak_to_peak.max() <= 2.0, result.peak_to_peak
-    assert np.all(result.settling_time <= settling_limit), result.settling_time
-    assert result.overshoot.max() <= OVERSHOOT_BOUND, result.overshoot
+    assert np.abs(result.final_error).max() <= FINAL_ERROR_LIMIT, result.final_error
+    assert result.peak_to_peak.max() <= PEAK_TO_PEAK_LIMIT, result.peak_to_peak
+    assert np.all(result.settling_time <= SETTLING_LIMIT), result.settling_time
+    assert result.overshoot.max() <= KNOWN_OVERSHOOT_MISS, result.overshoot
 
 
 def test_thesis_controller_hunts_on_the_same_step():
