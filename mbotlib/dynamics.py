@@ -34,7 +34,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import _components as _c
 from ._components import Component, Vec
 from .data import load_table, scalar, table_5_1
-from .kinematics import MDHModel, jacobian, joint_array, kinematic_parameters, mbot
+from .kinematics import MDHModel, _freeze_arrays, jacobian, joint_array, kinematic_parameters, mbot
 from .transforms import rot_x, rot_z
 
 Array = NDArray[np.float64]
@@ -50,6 +50,9 @@ class LinkInertia:
     com: Array         # (6, 3)
     inertia: Array     # (6, 3, 3), about the centre of mass
     gravity: Array     # (3,), gravitational acceleration in {0}
+
+    def __post_init__(self) -> None:
+        _freeze_arrays(self)
 
 
 def link_inertia_tensor(row: ArrayLike, products: Products = "eq35") -> Array:
@@ -175,7 +178,11 @@ def rnea(q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, kin: MDHModel | None = Non
     kernel, parameters = _compiled_rnea(kin or mbot(), links or mbot_inertia(), gravity)
     q, qd, qdd = (joint_array(x, name) for x, name in ((q, "q"), (qd, "qd"), (qdd, "qdd")))
     if not q.shape == qd.shape == qdd.shape:
-        shape = np.broadcast_shapes(q.shape, qd.shape, qdd.shape)
+        try:
+            shape = np.broadcast_shapes(q.shape, qd.shape, qdd.shape)
+        except ValueError:
+            raise ValueError(f"q {q.shape}, qd {qd.shape} and qdd {qdd.shape} do not broadcast "
+                             "to one shape (6,) or (N, 6)") from None
         q, qd, qdd = (np.ascontiguousarray(np.broadcast_to(x, shape)) for x in (q, qd, qdd))
     out = np.empty(q.shape)
     kernel(q, qd, qdd, parameters, out)

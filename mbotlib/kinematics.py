@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from functools import cache, lru_cache
 
 import numpy as np
@@ -53,6 +53,9 @@ class MDHModel:
     lower: Array
     upper: Array
 
+    def __post_init__(self) -> None:
+        _freeze_arrays(self)
+
     @property
     def a3(self) -> float:
         """Link length shoulder→elbow (Table 2.1, ``a_3``)."""
@@ -62,6 +65,16 @@ class MDHModel:
     def d5(self) -> float:
         """Link offset elbow→wrist (Table 2.1, ``d_5``, reconstructed)."""
         return float(self.d[4])
+
+
+def _freeze_arrays(model: object) -> None:
+    """Hold read-only copies of a model's arrays: its compiled kernels are cached by the model
+    object, so an in-place edit would leave them on the old values (make a variant with
+    ``dataclasses.replace``)."""
+    for field in fields(model):  # type: ignore[arg-type]
+        array = np.array(getattr(model, field.name), dtype=float)
+        array.flags.writeable = False
+        object.__setattr__(model, field.name, array)
 
 
 @cache

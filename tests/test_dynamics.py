@@ -111,6 +111,8 @@ def test_friction_from_table_5_1():
 def test_bad_shapes():
     with pytest.raises(ValueError, match=r"shape \(6,\) or \(N, 6\)"):
         dynamics.rnea(np.zeros(5), np.zeros(5), np.zeros(5))
+    with pytest.raises(ValueError, match=r"q \(3, 6\), qd \(2, 6\) and qdd \(6,\) do not"):
+        dynamics.rnea(np.zeros((3, 6)), np.zeros((2, 6)), np.zeros(6))
 
 
 def test_bad_values_raise():

@@ -104,3 +104,26 @@ def test_loop_diagrams_show_their_transfer_functions():
     assert "Σ" in _texts(diagrams.dynamic_compensation(c))
     assert "position sensor" in _texts(diagrams.control_outline(d))
     plt.close(fig)
+
+
+def test_models_are_immutable_so_the_compiled_kernels_cannot_go_stale():
+    """The compiled kernels are cached per model object: a model's arrays are read-only, so an
+    in-place edit raises instead of leaving fkine/rnea on the old parameters; a variant is a
+    ``dataclasses.replace`` with new arrays, and its kernels see the change."""
+    kin, links = kinematics.mbot(), dynamics.mbot_inertia()
+    q = np.full(6, 0.3)
+    before = kinematics.fkine(q, kin)
+    with pytest.raises(ValueError, match="read-only"):
+        kin.a[3] += 0.05
+    with pytest.raises(ValueError, match="read-only"):
+        links.mass[5] = 1.0
+    longer = replace(kin, a=kin.a + np.eye(6)[3] * 0.05)
+    assert not np.allclose(kinematics.fkine(q, longer), before)
+    assert np.allclose(kinematics.fkine(q, kin), before)
+    source = np.array(kin.d)
+    copied = replace(kin, d=source)
+    source[4] += 1.0
+    assert np.allclose(kinematics.fkine(q, copied), before)
+    heavier = replace(links, mass=links.mass * 2)
+    assert not np.allclose(dynamics.gravity_torque(q, kin, heavier),
+                           dynamics.gravity_torque(q, kin, links))
