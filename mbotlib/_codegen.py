@@ -172,8 +172,9 @@ def source() -> str:
     """The text of ``mbotlib/_kernels.c`` for the current equations and thesis model."""
     kernels = _kernels()
     body = "\n".join(kernel.c_function(f"k_{name}") for name, _, kernel, _ in kernels)
-    digest = hashlib.sha256(body.encode()).hexdigest()[:16]
-    return _PROLOGUE + "\n" + body + _DRIVER + "\n" + _bindings(kernels, digest)
+    # the digest covers every line of the source but its own
+    text = _PROLOGUE + "\n" + body + _DRIVER + "\n" + _bindings(kernels, "{digest}")
+    return text.replace("{digest}", hashlib.sha256(text.encode()).hexdigest()[:16])
 
 
 def digest(text: str) -> str:

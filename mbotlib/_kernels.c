@@ -3525,7 +3525,7 @@ static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_kernels",
 PyMODINIT_FUNC PyInit__kernels(void)
 {
     PyObject *m = PyModule_Create(&module);
-    if (m != NULL && PyModule_AddStringConstant(m, "DIGEST", "2f2538c89647ea83") < 0)
+    if (m != NULL && PyModule_AddStringConstant(m, "DIGEST", "7eccfa54dc67c4c4") < 0)
         Py_CLEAR(m);
     return m;
 }

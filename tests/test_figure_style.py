@@ -108,3 +108,14 @@ def test_diagrams_fit_the_column_with_legible_text_inside_their_boxes(name):
 def test_transfer_functions_print_their_powers():
     s = ct.tf("s")
     assert diagrams.tf_text(1 / (s**3 + 2 * s**2 + 3 * s + 4)) == "1 / (s³ + 2 s² + 3 s + 4)"
+
+
+def test_figure_png_counts_the_tick_labels_in_the_smallest_text():
+    fig, ax = plt.subplots(figsize=(4.0, 3.0))
+    ax.plot([0, 1], [0, 1])
+    ax.set(xlabel="x [m]", ylabel="y [m]")
+    ax.tick_params(labelsize=4)  # tick labels get their text only when the figure is drawn
+    data, _ = plotting.figure_png(fig)
+    png = Image.open(io.BytesIO(base64.b64decode(data)))
+    recorded = float(png.info[plotting.SMALLEST_TEXT_KEY])
+    assert recorded == pytest.approx(4 * plotting.HIDPI * plotting.FIGURE_DPI / 72, abs=0.01)

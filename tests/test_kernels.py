@@ -140,3 +140,12 @@ def test_non_contiguous_and_integer_joint_arrays_are_accepted():
     np.testing.assert_array_equal(kinematics.fkine(np.zeros(6, dtype=int)),
                                   kinematics.fkine(np.zeros(6)))
     assert kinematics.fkine(np.zeros((0, 6))).shape == (0, 4, 4)
+
+
+def test_the_digest_covers_the_whole_generated_source(monkeypatch):
+    before = _codegen.digest(_codegen.source())
+    monkeypatch.setattr(_codegen, "_DRIVER", _codegen._DRIVER + "\n/* changed */\n")
+    assert _codegen.digest(_codegen.source()) != before
+    monkeypatch.undo()
+    monkeypatch.setattr(_codegen, "_PROLOGUE", _codegen._PROLOGUE + "\n/* changed */\n")
+    assert _codegen.digest(_codegen.source()) != before

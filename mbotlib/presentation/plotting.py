@@ -126,8 +126,8 @@ def figure_png(fig: Figure) -> tuple[str, dict[str, int]] | None:
     if not fig.axes and not fig.lines:
         return None
     dpi = HIDPI * fig.dpi
+    fig.canvas.draw()  # tick labels get their text only when drawn
     smallest = smallest_font_pt(fig) * dpi / 72
-    fig.canvas.draw()  # the tick labels
     unitless = "; ".join(axes_without_units(fig))
     buffer = BytesIO()
     fig.canvas.print_figure(buffer, format="png", dpi=dpi, bbox_inches="tight", pad_inches=0.05,
