@@ -16,6 +16,12 @@ the residue it came from.
     '< 1e-12'
     >>> number(0.000123928, step=1e-5)
     '0.000124'
+
+A property of our own computation that is not a claim of the thesis (those are
+:func:`mbotlib.claims.check`) is checked by :func:`holds`, which the cell prints:
+
+    >>> holds("every waypoint lies within the joint limits", np.array([True, True]))
+    '✓ every waypoint lies within the joint limits'
 """
 
 from __future__ import annotations
@@ -113,6 +119,20 @@ def bound(value: Any, limit: float, spec: str = ".3g") -> str:
         raise ValueError(f"limit must be positive, not {limit!r}")
     worst = float(np.max(np.abs(np.asarray(value, dtype=float))))
     return f"< {limit:g}" if worst < limit else number(worst, spec)
+
+
+class CheckFailed(AssertionError):
+    """A property that a notebook shows of our computation does not hold."""
+
+
+def holds(statement: str, condition: Any, detail: Any = None) -> str:
+    """``"✓ statement"`` when ``condition`` (a bool, or an array that must be all true) holds;
+    otherwise raises :class:`CheckFailed` naming ``statement`` and ``detail`` (the values that
+    make it fail), so that a notebook stops at the check instead of printing a wrong result."""
+    if not bool(np.all(condition)):
+        raise CheckFailed(f"does not hold: {statement}"
+                          + ("" if detail is None else f" ({detail})"))
+    return f"✓ {statement}"
 
 
 def printed_step(value: float) -> float:

@@ -5,8 +5,9 @@ import numpy as np
 import pinocchio as pin
 import pytest
 import sympy as sp
+from scipy.spatial.transform import Rotation
 
-from mbotlib import dynamics, kinematics, symbolic, workspace
+from mbotlib import dynamics, kinematics, symbolic, transforms, workspace
 from mbotlib.kinematics import UnreachableError
 from mbotlib.transforms import wrap_angle
 
@@ -219,3 +220,13 @@ def test_wrist_ikine_places_the_wrist_and_nearest_solution_picks_the_closest():
     assert np.abs(picked - q[0]).max() < 10 * (m.upper[2] - m.lower[2]) / 360
     with pytest.raises(UnreachableError, match="not reachable"):
         workspace.nearest_wrist_solution(points[0] * 3, q[0])
+
+
+def test_tool_pose_in_station_is_eq1():
+    """Eq. (1): the tool in the station frame is the inverse station pose times the tool pose."""
+    rng = np.random.default_rng(11)
+    q = rng.uniform(-np.pi, np.pi, (50, 6))
+    station = transforms.rp_to_trans(Rotation.random(50, random_state=12).as_matrix(),
+                                     rng.normal(0, 0.1, (50, 3)))
+    expected = np.linalg.inv(station) @ kinematics.fkine(q, tool=True)
+    assert np.allclose(kinematics.tool_pose_in_station(q, station), expected, atol=1e-14)

@@ -1,8 +1,11 @@
-"""The committed notebooks: nbval's markers are cell tags, not comments the reader sees, and
-only the cells nbval compares keep their outputs (``tools/notebook.py execute``)."""
+"""The committed notebooks: nbval's markers are cell tags, not comments the reader sees; no
+``assert`` statement in a code cell (a check raises from ``mbotlib``: ``claims.check`` or
+``report.holds``, and the reader sees its result); and only the cells nbval compares keep their
+outputs (``tools/notebook.py execute``)."""
 
 from __future__ import annotations
 
+import ast
 from pathlib import Path
 
 import nbformat
@@ -24,6 +27,29 @@ def test_nbval_markers_are_tags_and_only_checked_cells_keep_outputs(path: Path) 
         if cell.outputs and CHECK_TAG not in cell.metadata.get("tags", []):
             problems.append(f"cell {number}: stored outputs but no {CHECK_TAG!r} tag")
     assert not problems, f"{path.name}: " + "; ".join(problems)
+
+
+def assert_lines(source: str) -> list[int]:
+    """The lines of a cell's source where an ``assert`` statement starts."""
+    # IPython magics and shell escapes are not Python: blank them, keeping the line numbers.
+    python = "\n".join("" if line.lstrip().startswith(("%", "!")) else line
+                       for line in source.splitlines())
+    return [node.lineno for node in ast.walk(ast.parse(python)) if isinstance(node, ast.Assert)]
+
+
+def test_assert_lines_finds_statements_not_words() -> None:
+    source = "%matplotlib inline\nx = 1  # assert in a comment\nif x:\n    assert x == 1, 'one'\n"
+    assert assert_lines(source) == [4]
+    assert assert_lines("print('assert x')\n") == []
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_no_assert_statements_in_code_cells(path: Path) -> None:
+    found = [f"cell {number}, line {line}"
+             for number, cell in enumerate(nbformat.read(path, as_version=4).cells, start=1)
+             if cell.cell_type == "code" for line in assert_lines(cell.source)]
+    assert not found, (f"{path.name}: `assert` shown to the reader at {', '.join(found)}; "
+                       "check with mbotlib (claims.check, report.holds) instead")
 
 
 def test_the_chapters_have_checked_cells() -> None:

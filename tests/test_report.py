@@ -76,3 +76,11 @@ def test_summary_shows_ours_at_the_tolerance() -> None:
                                   "[Eq. (1)] angle")
     upper = claims.get("ch6.fig6_7.position_error_discrete")  # upper bound 0.00018, no tolerance
     assert "ours 0.000124 rad" in upper.summary()
+
+
+def test_holds_prints_the_statement_or_raises_naming_it() -> None:
+    assert report.holds("a is positive", np.array([1.0, 2.0]) > 0) == "✓ a is positive"
+    with pytest.raises(report.CheckFailed, match=r"does not hold: a is positive \(a = -1\)"):
+        report.holds("a is positive", np.array([1.0, -1.0]) > 0, detail="a = -1")
+    with pytest.raises(AssertionError, match="does not hold: empty is true$"):
+        report.holds("empty is true", False)
