@@ -13,8 +13,8 @@ claims:
   status: reproduced
   evidence: independent
   note: Least-squares slope of V on I over all 11 rows of Table A.1 (with intercept 0.084 V; standard
-    error 0.61 ohm). The first row (17.5 ohm) is an outlier the thesis kept. Table 5.1 and Eq. (87) use
-    the multimeter 10.9 ohm instead.
+    error 0.61 Ω). The first row (17.5 Ω) is an outlier the thesis kept. Table 5.1 and Eq. (87) use the
+    multimeter 10.9 Ω instead.
 - id: appA.a2.inductance
   source: Appendix A.2, Table A.2
   quantity: armature inductance, mean of 17 readings
@@ -36,10 +36,10 @@ claims:
     rel: 0.0001
   status: reproduced
   evidence: independent
-  note: Printed as the 'mean motor constant', but it is the least-squares slope of the back-EMF V - R
-    I against omega with the multimeter R = 10.9 ohm (with R = 11.517 ohm the slope is 0.0022999; the
-    slope of V alone is 0.0024054). The mean of the per-row K_e, 2.2809e-3 V*s, is the value Table 5.1
-    (2.28e-3) and every later computation use.
+  note: Printed as the 'mean motor constant', but it is the least-squares slope of the back-EMF $V - R
+    I$ against $\omega$ with the multimeter $R$ = 10.9 Ω (with $R$ = 11.517 Ω the slope is 0.0022999;
+    the slope of $V$ alone is 0.0024054). The mean of the per-row $K_e$, 2.2809 × 10⁻³ V·s, is the value
+    Table 5.1 (2.28 × 10⁻³) and every later computation use.
 - id: appA.a4.motor_viscous
   source: Appendix A.4, Fig. A.7.3
   quantity: motor viscous friction B_M
@@ -50,8 +50,8 @@ claims:
     rel: 0.0001
   status: reproduced
   evidence: independent
-  note: k_m I against omega over Table A.3 with k_m = mean K_e (2.2809e-3 V*s), not the printed 0.0023056
-    (which would give 2.1121e-8).
+  note: $k_m I$ against $\omega$ over Table A.3 with $k_m$ = mean $K_e$ (2.2809 × 10⁻³ V·s), not the printed
+    0.0023056 (which would give 2.1121 × 10⁻⁸).
 - id: appA.a4.motor_dry
   source: Appendix A.4, Fig. A.7.3
   quantity: motor dry friction tau_MDry
@@ -62,7 +62,7 @@ claims:
     rel: 0.0001
   status: reproduced
   evidence: independent
-  note: Intercept of the same fit; with the printed 0.0023056 V*s it would be 2.5209e-5.
+  note: Intercept of the same fit; with the printed 0.0023056 V·s it would be 2.5209 × 10⁻⁵.
 - id: appA.a5.motor_shaft_speed
   source: Table A.4
   quantity: motor-shaft speed column, omega_mg = (V - R I)/K_t
@@ -85,9 +85,9 @@ claims:
     rel: 0.0001
   status: reproduced
   evidence: independent
-  note: 'The column is computed, not measured: (V - R I)/k_m with R = 10.9 ohm (multimeter) and k_m =
-    mean K_e. Our unrounded k_m moves the last digit by up to 0.02 rad/s; with k_m rounded to 2.2809e-3
-    every printed value is reproduced to the digit.'
+  note: 'The column is computed, not measured: $(V - R I)/k_m$ with $R$ = 10.9 Ω (multimeter) and $k_m$
+    = mean $K_e$. Our unrounded $k_m$ moves the last digit by up to 0.02 rad/s; with $k_m$ rounded to
+    2.2809 × 10⁻³ every printed value is reproduced to the digit.'
 - id: appA.a5.drive_viscous
   source: Appendix A.5, Fig. A.7.4
   quantity: drive (total) viscous friction
@@ -98,8 +98,8 @@ claims:
     rel: 0.0001
   status: reproduced
   evidence: independent
-  note: 'Slope of k_m I against the motor-shaft speed of Table A.4 (recomputed from V and I). Only 6 points:
-    standard error 4.3e-9 (15 %).'
+  note: 'Slope of $k_m I$ against the motor-shaft speed of Table A.4 (recomputed from $V$ and $I$). Only
+    6 points: standard error 4.3 × 10⁻⁹ (15 %).'
 - id: appA.a5.drive_dry
   source: Appendix A.5, Fig. A.7.4
   quantity: drive (total) dry friction
@@ -110,8 +110,8 @@ claims:
     rel: 0.0001
   status: reproduced
   evidence: independent
-  note: 'Ours 6.5153e-5 differs in the 5th digit: the thesis rounded k_m to 2.2809e-3 before multiplying
-    (that gives 6.5152e-5 exactly).'
+  note: 'Ours 6.5153 × 10⁻⁵ differs in the 5th digit: the thesis rounded $k_m$ to 2.2809 × 10⁻³ before
+    multiplying (that gives 6.5152 × 10⁻⁵ exactly).'
 - id: appA.a6.motor_stiction
   source: Appendix A.6
   quantity: motor stiction torque
@@ -122,8 +122,9 @@ claims:
     rel: 0.0001
   status: reproduced
   evidence: independent
-  note: 'Not k_m I (= 1.6081e-4) as the text says, but the break-away torque above the motor''s dry friction:
-    k_m * 70.5 mA - tau_M,dry. Ours 1.35867e-4; with k_m rounded to 2.2809e-3 it is 1.3586e-4 to the digit.'
+  note: 'Not $k_m I$ (= 1.6081 × 10⁻⁴) as the text says, but the break-away torque above the motor''s
+    dry friction: $k_m \cdot 70.5\,\mathrm{mA} - \tau_{M,\mathrm{dry}}$. Ours 1.35867 × 10⁻⁴; with $k_m$
+    rounded to 2.2809 × 10⁻³ it is 1.3586 × 10⁻⁴ to the digit.'
 - id: appA.a7.drive_stiction
   source: Appendix A.7
   quantity: drive stiction torque
@@ -134,8 +135,8 @@ claims:
     rel: 0.0001
   status: reproduced
   evidence: independent
-  note: 'k_m * 95.0 mA - tau_M,dry: the thesis subtracts the motor''s dry friction for the drive too (subtracting
-    the drive''s 6.5152e-5 would give 1.515e-4).'
+  note: '$k_m \cdot 95.0\,\mathrm{mA} - \tau_{M,\mathrm{dry}}$: the thesis subtracts the motor''s dry
+    friction for the drive too (subtracting the drive''s 6.5152 × 10⁻⁵ would give 1.515 × 10⁻⁴).'
 - id: appA.t51.k_m
   source: Table 5.1
   quantity: motor torque constant k_m
@@ -146,7 +147,7 @@ claims:
     abs: 1.0e-05
   status: reproduced
   evidence: independent
-  note: The mean of the per-row K_e of Table A.3 (R = 10.9 ohm), 2.28093e-3, rounded; not the 0.0023056
+  note: The mean of the per-row $K_e$ of Table A.3 ($R$ = 10.9 Ω), 2.28093 × 10⁻³, rounded; not the 0.0023056
     printed in A.3.
 - id: appA.t51.J_m
   source: Table 5.1
@@ -170,8 +171,8 @@ claims:
     abs: 1.0e-11
   status: reproduced
   evidence: independent
-  note: 'B_T - B_M (A.5 minus A.4), standard error 4.8e-9: the drive''s own viscous friction is not resolved
-    by these data (62 % relative error).'
+  note: '$B_T - B_M$ (A.5 minus A.4), standard error 4.8 × 10⁻⁹: the drive''s own viscous friction is
+    not resolved by these data (62 % relative error).'
 - id: appA.t51.tau_D_dry
   source: Table 5.1
   quantity: drive dry friction tau_Dry
@@ -182,7 +183,7 @@ claims:
     abs: 1.0e-07
   status: reproduced
   evidence: independent
-  note: tau_T,dry - tau_M,dry (A.5 minus A.4).
+  note: $\tau_{T,\mathrm{dry}} - \tau_{M,\mathrm{dry}}$ (A.5 minus A.4).
 - id: appA.t51.B_M
   source: Table 5.1
   quantity: motor viscous friction B_M
@@ -216,9 +217,9 @@ claims:
   status: deviates
   evidence: independent
   note: 'Table 5.1''s 214.28 is the nominal ratio (1500/7 = 214.2857), not a measurement. The ratio of
-    Table A.4''s two speed columns is 198.2 +- 1.0 (rows 195-201), 7.5 % lower: either the motor-shaft
-    speed estimated as (V - R I)/k_m is 8 % low under the gear train''s load (R and k_m come from the
-    free-running motor), or the gearbox is not the nominal one. Chapter 4 and our model use the nominal
+    Table A.4''s two speed columns is 198.2 ± 1.0 (rows 195-201), 7.5 % lower: either the motor-shaft
+    speed estimated as $(V - R I)/k_m$ is 8 % low under the gear train''s load ($R$ and $k_m$ come from
+    the free-running motor), or the gearbox is not the nominal one. Chapter 4 and our model use the nominal
     ratio.'
 - id: appA.t51.L_a
   source: Table 5.1
@@ -230,7 +231,7 @@ claims:
     abs: 0.001
   status: reproduced
   evidence: independent
-  note: Mean of Table A.2 (standard error 0.21 uH).
+  note: Mean of Table A.2 (standard error 0.21 µH).
 - id: appA.t51.R_a
   source: Table 5.1
   quantity: motor resistance R_a (the value the parameter set takes)
@@ -241,7 +242,7 @@ claims:
     abs: 0.1
   status: reproduced
   evidence: input
-  note: Table 5.1 takes the multimeter reading of A.1 (method 1), not the 11.517 ohm slope of Table A.1
+  note: Table 5.1 takes the multimeter reading of A.1 (method 1), not the 11.517 Ω slope of Table A.1
     (which would print 1.15E+01). Our parameter set takes it too, as Eq. (87) requires.
 - id: appA.t51.tau_M_stic
   source: Table 5.1
@@ -253,7 +254,7 @@ claims:
     abs: 1.0e-06
   status: reproduced
   evidence: independent
-  note: From A.6 (k_m * 70.5 mA - tau_M,dry).
+  note: From A.6 ($k_m \cdot 70.5\,\mathrm{mA} - \tau_{M,\mathrm{dry}}$).
 - id: appA.t51.tau_D_stic
   source: Table 5.1
   quantity: drive stiction tau_DStic
@@ -264,7 +265,7 @@ claims:
     abs: 1.0e-06
   status: reproduced
   evidence: independent
-  note: From A.7 (k_m * 95.0 mA - tau_M,dry).
+  note: From A.7 ($k_m \cdot 95.0\,\mathrm{mA} - \tau_{M,\mathrm{dry}}$).
 - id: appA.t51.tau_T_dry
   source: Table 5.1
   quantity: total dry friction
@@ -299,10 +300,10 @@ claims:
   evidence: independent
   note: 'No measurement in the thesis gives 7.60 rad/s, and the cause is unknown. Ours is the identified
     model at the 5 V drive supply with the total Coulomb friction (9.05 rad/s). Tried: without friction
-    9.65; with R_a from the Table A.1 slope 8.99; with k_m from the A.3 slope 8.97; with the gear ratio
-    Table A.4 implies 9.79; Table A.4''s speed-voltage line at 5 V 9.67 rad/s. 7.60 rad/s needs 4.25 V
-    at the motor on the model (3.98 V on Table A.4''s line), i.e. 0.75-1.0 V lost before the motor; the
-    thesis names no driver IC and publishes no voltage at the motor under drive (Fig. 4.4''s measured
+    9.65; with $R_a$ from the Table A.1 slope 8.99; with $k_m$ from the A.3 slope 8.97; with the gear
+    ratio Table A.4 implies 9.79; Table A.4''s speed-voltage line at 5 V 9.67 rad/s. 7.60 rad/s needs
+    4.25 V at the motor on the model (3.98 V on Table A.4''s line), i.e. 0.75-1.0 V lost before the motor;
+    the thesis names no driver IC and publishes no voltage at the motor under drive (Fig. 4.4''s measured
     5 V responses are not published), so that loss cannot be tested.'
 - id: appA.t51.encoder_resolution
   source: Table 5.1

@@ -25,8 +25,8 @@ claims:
     abs: 0.001
   status: deviates
   evidence: companion
-  note: 'The printed ready pose has q4 = 120 deg, outside the first-octant joint limits of §6.1.2 (0 <=
-    q4 <= 90 deg) that the firmware enforces: the firmware rejects it with error:9 joint limit.  A genuine
+  note: 'The printed ready pose has $q_4$ = 120°, outside the first-octant joint limits of §6.1.2 (0 ≤
+    $q_4$ ≤ 90°) that the firmware enforces: the firmware rejects it with error:9 joint limit.  A genuine
     inconsistency of the thesis (its ready pose was chosen from the singularity analysis of §2.7, its
     workspace bounds in §6.1.2).  Ours is the admissible pose nearest to it, [15, 30, 0, 90, 0, 60], from
     which the use case continues.'

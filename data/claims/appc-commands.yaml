@@ -14,4 +14,4 @@ claims:
   status: reproduced
   evidence: companion
   note: Ours counts the G codes 0..999 that the simulated firmware does not answer with error:4 unknown
-    command (G0..G7), without our extension G7 (streamed segments).
+    command (`G0`–`G7`), without our extension `G7` (streamed segments).

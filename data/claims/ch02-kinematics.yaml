@@ -41,10 +41,11 @@ claims:
   tolerance: {}
   status: deviates
   evidence: independent
-  note: 'Sign typo in the printed R31: the c6 term must be subtracted, R31 = s6 (s2 s4 - c2 c3 c4) - c6
-    (c5 (c4 s2 + c2 c3 s4) + c2 s3 s5). Evidence: with the printed sign the third row of 0R6 is not a
-    unit vector (R31^2 + R32^2 + R33^2 != 1 in general), while the derived R31 completes an orthonormal
-    matrix with the printed R32 and R33, which are reproduced exactly.'
+  note: 'Sign typo in the printed $R_{31}$: the $c_6$ term must be subtracted, $R_{31} = s_6 (s_2 s_4
+    - c_2 c_3 c_4) - c_6 (c_5 (c_4 s_2 + c_2 c_3 s_4) + c_2 s_3 s_5)$. Evidence: with the printed sign
+    the third row of ${}^0_6R$ is not a unit vector ($R_{31}^2 + R_{32}^2 + R_{33}^2 \ne 1$ in general),
+    while the derived $R_{31}$ completes an orthonormal matrix with the printed $R_{32}$ and $R_{33}$,
+    which are reproduced exactly.'
 - id: ch2.fk.R12
   source: Eq. (4)
   quantity: R12 of 0T6 from Table 2.1 and Eq. (2)-(3)
@@ -217,9 +218,10 @@ claims:
     rel: 1.0e-06
   status: reproduced
   evidence: independent
-  note: 'Notational slip: printed as a one-argument atan2, 2 atan2(+-sqrt(1 - c4^2)/(1 + c4)); read as
-    the half-angle formula 2 atan(+-sqrt(1 - c4^2)/(1 + c4)) (or 2 atan2(+-sqrt(1 - c4^2), 1 + c4)) it
-    is exact, except at c4 = -1 where 1 + c4 = 0.'
+  note: 'Notational slip: printed as a one-argument atan2, $2\,\mathrm{atan2}\big(\pm\sqrt{1 - c_4^2}/(1
+    + c_4)\big)$; read as the half-angle formula $2\arctan\big(\pm\sqrt{1 - c_4^2}/(1 + c_4)\big)$ (or
+    $2\,\mathrm{atan2}\big(\pm\sqrt{1 - c_4^2},\ 1 + c_4\big)$) it is exact, except at $c_4 = -1$ where
+    $1 + c_4 = 0$.'
 - id: ch2.ik.eq14
   source: Eq. (13)-(14)
   quantity: s5 from Pz
@@ -245,7 +247,7 @@ claims:
     rel: 1.0e-06
   status: reproduced
   evidence: independent
-  note: The root pi - asin must be wrapped to (-pi, pi].
+  note: The root $\pi - \arcsin(\cdot)$ must be wrapped to $(-\pi, \pi]$.
 - id: ch2.ik.eq18_expansion
   source: Eq. (18)
   quantity: expansion of Px s6 + Py c6 (the line above Eq. (18))
@@ -256,8 +258,8 @@ claims:
   tolerance: {}
   status: deviates
   evidence: independent
-  note: 'Typo: the third term is printed s6^2 k1; expanding Px s6 + Py c6 with Eq. (16)-(17) gives c6^2
-    k1, which is what makes the printed result Eq. (18), Px s6 + Py c6 = k1, true.'
+  note: 'Typo: the third term is printed $s_6^2 k_1$; expanding $P_x s_6 + P_y c_6$ with Eq. (16)-(17)
+    gives $c_6^2 k_1$, which is what makes the printed result Eq. (18), $P_x s_6 + P_y c_6 = k_1$, true.'
 - id: ch2.ik.eq18
   source: Eq. (16)-(18)
   quantity: Px s6 + Py c6 with k1 = d5 + a3 c4, k2 = a3 s4 c5
@@ -268,7 +270,8 @@ claims:
   tolerance: {}
   status: reproduced
   evidence: independent
-  note: Eq. (16) redefines k2 = a3 s4 c5, while Eq. (8) had k2 = a3 s4; the same symbol carries two meanings.
+  note: Eq. (16) redefines $k_2 = a_3 s_4 c_5$, while Eq. (8) had $k_2 = a_3 s_4$; the same symbol carries
+    two meanings.
 - id: ch2.ik.eq21_phi
   source: Eq. (19), (21)
   quantity: 'max |atan2(Px, Py) - atan(Py/Px)| (mod pi) over the test poses, the identity printed in Eq.
@@ -283,9 +286,9 @@ claims:
     rel: 1.0e-06
   status: deviates
   evidence: independent
-  note: 'Notational slip: with atan2(y, x) as defined on p. 17, tan^-1(Py/Px) is atan2(Py, Px), not atan2(Px,
-    Py). The final formula of Eq. (21) nevertheless uses atan2(Px, Py) correctly (it follows from writing
-    Px = rho sin(beta), Py = rho cos(beta)), see ch2.ik.eq21.'
+  note: 'Notational slip: with $\mathrm{atan2}(y, x)$ as defined on p. 17, $\tan^{-1}(P_y/P_x)$ is $\mathrm{atan2}(P_y,
+    P_x)$, not $\mathrm{atan2}(P_x, P_y)$. The final formula of Eq. (21) nevertheless uses $\mathrm{atan2}(P_x,
+    P_y)$ correctly (it follows from writing $P_x = \rho \sin\beta$, $P_y = \rho \cos\beta$), see {claim}`ch2.ik.eq21`.'
 - id: ch2.ik.eq21
   source: Eq. (21)
   quantity: 'max |theta6 = atan2(Px, Py) - atan2(k2, k1) - theta6| (wrapped) over the test poses (thesis
@@ -315,9 +318,9 @@ claims:
   tolerance: {}
   status: reproduced
   evidence: independent
-  note: 'The printed matrix is the transpose of 0R3, i.e. 3_0R in Craig''s notation, as labelled. Eq.
-    (22) equates it with 3_6R, which is garbled notation: numerically 3_0R = 3_6R (0_6R)^T, with 3_6R
-    a function of theta4..theta6 from Eq. (6)-(21).'
+  note: 'The printed matrix is the transpose of ${}^0_3R$, i.e. ${}^3_0R$ in Craig''s notation, as labelled.
+    Eq. (22) equates it with ${}^3_6R$, which is garbled notation: numerically ${}^3_0R = {}^3_6R\,({}^0_6R)^T$,
+    with ${}^3_6R$ a function of $\theta_4 \ldots \theta_6$ from Eq. (6)-(21).'
 - id: ch2.ik.eq24
   source: Eq. (24)
   quantity: 'max |theta2 from Eq. (24) - theta2| over the test poses (thesis implies 0: ''Eq. (24)'')'
@@ -386,9 +389,9 @@ claims:
   status: reproduced
   evidence: independent
   note: The zero block is the linear velocity of joints 1-3 at the intersection of their axes; with rows
-    [omega; v] it is the lower-left block, with rows [v; omega] the upper-left one. The printed layout
-    (J12 upper right) matches neither literally; the determinant factorisation Eq. (30) holds either way
-    up to sign.
+    $[\omega; v]$ it is the lower-left block, with rows $[v; \omega]$ the upper-left one. The printed
+    layout ($J_{12}$ upper right) matches neither literally; the determinant factorisation Eq. (30) holds
+    either way up to sign.
 - id: ch2.sing.eq30
   source: Eq. (30)
   quantity: 'max | |det J| - |det(J11) det(J22)| | over random poses, Eq. (30) (thesis implies 0: ''det(J)
@@ -403,8 +406,8 @@ claims:
     rel: 1.0e-06
   status: reproduced
   evidence: independent
-  note: det J = -a3^2 d5 cos(theta2) sin(theta4)^2 cos(theta5), with det(J11) = cos(theta2) (joints 1-3)
-    and det(J22) = -a3^2 d5 sin(theta4)^2 cos(theta5) (joints 4-6).
+  note: $\det J = -a_3^2 d_5 \cos\theta_2 \sin^2\theta_4 \cos\theta_5$, with $\det J_{11} = \cos\theta_2$
+    (joints 1-3) and $\det J_{22} = -a_3^2 d_5 \sin^2\theta_4 \cos\theta_5$ (joints 4-6).
 - id: ch2.sing.eq31
   source: Eq. (31)
   quantity: 'max |det J| at q2 = pi/2, q3 = pi/2 (other joints random) (thesis implies 0: ''Eq. (31)'')'
@@ -418,8 +421,8 @@ claims:
     rel: 1.0e-06
   status: reproduced
   evidence: independent
-  note: 'Singular for q2 = +-pi/2 whatever q3: q3 = pi/2 is not needed (axes 1 and 3 align when cos(theta2)
-    = 0).'
+  note: 'Singular for $q_2 = \pm\pi/2$ whatever $q_3$: $q_3 = \pi/2$ is not needed (axes 1 and 3 align
+    when $\cos\theta_2 = 0$).'
 - id: ch2.sing.eq32
   source: Eq. (32)
   quantity: 'max |det J| at q4 = pi (other joints random) (thesis implies 0: ''Eq. (32)'')'
@@ -433,8 +436,8 @@ claims:
     rel: 1.0e-06
   status: reproduced
   evidence: independent
-  note: Folded-arm boundary singularity. The thesis omits its twin q4 = 0, the stretched arm (|p| = a3
-    + d5), which is the singularity §6.1.2 invokes at q = 0.
+  note: Folded-arm boundary singularity. The thesis omits its twin $q_4 = 0$, the stretched arm ($\lVert
+    p \rVert = a_3 + d_5$), which is the singularity §6.1.2 invokes at $q = 0$.
 - id: ch2.sing.eq33
   source: Eq. (33)
   quantity: 'max |det J| at q2 = pi/2, q6 = pi (other joints random) (thesis implies 0: ''Eq. (33)'')'
@@ -448,7 +451,7 @@ claims:
     rel: 1.0e-06
   status: reproduced
   evidence: independent
-  note: 'The same shoulder singularity as Eq. (31): q6 is immaterial.'
+  note: 'The same shoulder singularity as Eq. (31): $q_6$ is immaterial.'
 - id: ch2.sing.eq34
   source: Eq. (34)
   quantity: 'max |det J| at q5 = pi/2, q6 = pi (other joints random) (thesis implies 0: ''Eq. (34)'')'
@@ -462,7 +465,7 @@ claims:
     rel: 1.0e-06
   status: reproduced
   evidence: independent
-  note: Wrist singularity cos(theta5) = 0 (axes 4 and 6 align); q6 is immaterial.
+  note: Wrist singularity $\cos\theta_5 = 0$ (axes 4 and 6 align); $q_6$ is immaterial.
 - id: ch2.workspace.envelope
   source: §2.1; §6.1.2
   quantity: 'a 40 x 40 x 30 mm box lies inside the first-octant reachable workspace (thesis implies 1:
@@ -474,12 +477,12 @@ claims:
     abs: 0
   status: deviates
   evidence: independent
-  note: 'No axis-aligned 40 x 40 x 30 mm box fits inside the wrist workspace of the first-octant joint
-    bounds of §6.1.2 (largest lattice cube about 20 mm at 2.5 mm resolution, with the reconstructed d5
+  note: 'No axis-aligned 40 × 40 × 30 mm box fits inside the wrist workspace of the first-octant joint
+    bounds of §6.1.2 (largest lattice cube about 20 mm at 2.5 mm resolution, with the reconstructed $d_5$
     = 60 mm); with the full joint range it fits easily. The thesis states the envelope as the design requirement
     (§2.1) and calls the first-octant restriction a convenience that is ''not optimal'' (§6.1.2, §7.1):
     the restriction, not the kinematic design, is what fails the requirement. The conclusion depends on
-    d5 (reconstructed).'
+    $d_5$ (reconstructed).'
 - id: ch2.dh.alpha
   source: Table 2.1
   quantity: link twists alpha_{i-1} of the model, joints 1-6
@@ -503,8 +506,8 @@ claims:
     abs: 1.0e-09
   status: reproduced
   evidence: input
-  note: 'The printed twists (0, -pi/2, pi/2, -pi/2, pi/2, -pi/2), restated by the model: an input, checked
-    so that the model cannot drift from the table.'
+  note: 'The printed twists $(0, -\pi/2, \pi/2, -\pi/2, \pi/2, -\pi/2)$, restated by the model: an input,
+    checked so that the model cannot drift from the table.'
 - id: ch2.dh.theta_offset
   source: Table 2.1; §2.4
   quantity: joint-angle offsets of the model, joints 1-6 ('offsets of +-pi/2 are applied to link 2 and
@@ -529,7 +532,7 @@ claims:
     abs: 1.0e-09
   status: reproduced
   evidence: input
-  note: The printed offsets theta_2 - pi/2 and theta_4 + pi/2, restated by the model.
+  note: The printed offsets $\theta_2 - \pi/2$ and $\theta_4 + \pi/2$, restated by the model.
 - id: ch2.dh.a_prev
   source: Table 2.1; §2.4, p. 13
   quantity: 'link lengths a_0..a_5 solved from the printed position of Eq. (4) at 40 random poses, with
@@ -555,8 +558,8 @@ claims:
     abs: 1.0e-09
   status: reproduced
   evidence: independent
-  note: a_3 = 50 mm is printed and sets the scale of Eq. (4) in the solve; the five lost cells come out
-    zero from Eq. (4) alone, as §2.4 says.
+  note: $a_3$ = 50 mm is printed and sets the scale of Eq. (4) in the solve; the five lost cells come
+    out zero from Eq. (4) alone, as §2.4 says.
 - id: ch2.dh.d_zeros
   source: Table 2.1; §2.4, p. 13
   quantity: 'joint offsets d_1, d_2, d_3, d_4, d_6 from the same solve (thesis implies [0, 0, 0, 0, 0]:
@@ -592,6 +595,6 @@ claims:
   evidence: reconstruction-input
   note: 'Printed nowhere (Eq. (4) and (6) carry it as a symbol). data/reconstructed.yaml takes 60 mm from
     three published results, recomputed in this cell: the joint-2 gravity maximum of §2.8.3 (59.7 mm;
-    ch2.gravity.tau2_max), the mean link-2 inertia of §4.1.3 read in g·mm² (58.6 mm; ch2.inertia.m22_mean)
+    {claim}`ch2.gravity.tau2_max`), the mean link-2 inertia of §4.1.3 read in g·mm² (58.6 mm; {claim}`ch2.inertia.m22_mean`)
     and the reach of Table 6.1 (at least 51.2 mm). A value reconstructed from other results cannot be
     checked against the thesis, and those results cannot confirm it.'

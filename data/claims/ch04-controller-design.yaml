@@ -12,7 +12,7 @@ claims:
     abs: 1.0e-05
   status: reproduced
   evidence: independent
-  note: 0.05 deg in rad.
+  note: 0.05° in rad.
 - id: ch4.req.min_step_time
   source: §4.1, p. 28
   quantity: time for the minimal step at 8 rad/s
@@ -23,7 +23,7 @@ claims:
     abs: 1
   status: reproduced
   evidence: independent
-  note: 8.727e-4 rad at 8 rad/s.
+  note: 8.727 × 10⁻⁴ rad at 8 rad/s.
 - id: ch4.req.rise_inner
   source: Eq. (53)
   quantity: velocity-loop rise time t_r = 6 T_sv
@@ -34,7 +34,7 @@ claims:
     abs: 0.1
   status: reproduced
   evidence: independent
-  note: 6 samples of 800 us.
+  note: 6 samples of 800 µs.
 - id: ch4.req.settling_inner
   source: Eq. (54)
   quantity: velocity-loop settling time t_s = t_r/0.2
@@ -46,7 +46,7 @@ claims:
   status: reproduced
   evidence: independent
   note: 'Eq. (54) says ''the rise time is defined as 2% of the settling time'' but divides by 0.2: it
-    means 20 %. Elsewhere ''t_r(2%)'' labels the rise time.'
+    means 20 %. Elsewhere ''$t_r(2\%)$'' labels the rise time.'
 - id: ch4.req.omega_n_inner
   source: Eq. (55)
   quantity: velocity-loop natural frequency 1.8/t_r
@@ -57,7 +57,7 @@ claims:
     abs: 1
   status: reproduced
   evidence: independent
-  note: Eq. (55) labels this inner-loop natural frequency omega_n(outer).
+  note: Eq. (55) labels this inner-loop natural frequency $\omega_n(\mathrm{outer})$.
 - id: ch4.req.zeta_inner
   source: Eq. (57)
   quantity: damping ratio for M_p = 0.2
@@ -68,8 +68,8 @@ claims:
     abs: 0.001
   status: deviates
   evidence: independent
-  note: zeta(0.2) = -ln 0.2 / sqrt(pi^2 + ln^2 0.2) = 0.45595, which rounds to 0.456; 0.457 is the damping
-    for M_p = 19.9 %. A rounding slip in the last digit; §4.2.1.1 repeats it as '.46'.
+  note: $\zeta(0.2) = -\ln 0.2 / \sqrt{\pi^2 + \ln^2 0.2}$ = 0.45595, which rounds to 0.456; 0.457 is
+    the damping for $M_p$ = 19.9 %. A rounding slip in the last digit; §4.2.1.1 repeats it as '.46'.
 - id: ch4.req.sigma_inner
   source: Eq. (58)
   quantity: decay sigma = ln(1%)/t_s, velocity loop
@@ -80,10 +80,10 @@ claims:
     abs: 1
   status: deviates
   evidence: independent
-  note: Eq. (58) as printed, ln(1%)/t_s, is negative (-191.9); the thesis prints +192, Eq. (63) prints
+  note: Eq. (58) as printed, $\ln(1\%)/t_s$, is negative (-191.9); the thesis prints +192, Eq. (63) prints
     its counterpart as -47.9 and §4.2.1.2 as +47.97. The magnitude 191.9 1/s is right as a decay rate
-    (poles left of -sigma). The formula also uses a 1 % band while settling is judged at 2 % (that would
-    give 163 1/s).
+    (poles left of $-\sigma$). The formula also uses a 1 % band while settling is judged at 2 % (that
+    would give 163 1/s).
 - id: ch4.req.omega_n_outer
   source: Eq. (59)
   quantity: position-loop natural frequency 375/4
@@ -116,7 +116,7 @@ claims:
     abs: 0.1
   status: reproduced
   evidence: independent
-  note: t_r/0.2 (see ch4.req.settling_inner for the '2 %' wording).
+  note: $t_r/0.2$ (see {claim}`ch4.req.settling_inner` for the '2 %' wording).
 - id: ch4.req.sigma_outer
   source: Eq. (63)
   quantity: decay sigma = ln(1%)/t_s, position loop
@@ -127,8 +127,8 @@ claims:
     abs: 0.1
   status: reproduced
   evidence: independent
-  note: 'ln(0.01)/0.096 = -47.97; printed -47.9 (truncated) here and +47.97 in §4.2.1.2: the sign is inconsistent
-    with Eq. (58).'
+  note: '$\ln(0.01)/0.096$ = -47.97; printed -47.9 (truncated) here and +47.97 in §4.2.1.2: the sign is
+    inconsistent with Eq. (58).'
 - id: ch4.model.eq76
   source: Eq. (76)
   quantity: motor speed per armature voltage, from Eq. (64)-(72)
@@ -152,8 +152,8 @@ claims:
     abs: 0
   status: reproduced
   evidence: independent
-  note: Printed with J and B standing for J_t = J + J_c/K_r^2 and B_t = B + B_c/K_r^2 (Eq. (83)); derived
-    from Eq. (69)-(72) with the reflected load of Eq. (80).
+  note: Printed with $J$ and $B$ standing for $J_t = J + J_c/K_r^2$ and $B_t = B + B_c/K_r^2$ (Eq. (83));
+    derived from Eq. (69)-(72) with the reflected load of Eq. (80).
 - id: ch4.model.eq85
   source: Eq. (85)
   quantity: canonical second-order form, K_g = 1/K_r
@@ -165,7 +165,7 @@ claims:
     abs: 0
   status: reproduced
   evidence: independent
-  note: Eq. (84) with K_r = 1/K_g, divided through by L_a J (J, B standing for J_t, B_t).
+  note: Eq. (84) with $K_r = 1/K_g$, divided through by $L_a J$ ($J$, $B$ standing for $J_t$, $B_t$).
 - id: ch4.model.eq88
   source: Eq. (88)
   quantity: pole p_1 (the + root)
@@ -177,8 +177,8 @@ claims:
     abs: 0
   status: reproduced
   evidence: independent
-  note: The thesis solves the characteristic polynomial with B = 0 (not stated); our p_1 is the + root
-    of L_a J s^2 + R_a J s + k_m^2.
+  note: The thesis solves the characteristic polynomial with $B = 0$ (not stated); our $p_1$ is the +
+    root of $L_a J s^2 + R_a J s + k_m^2$.
 - id: ch4.model.eq89
   source: Eq. (89)-(91)
   quantity: time-constant form of the pole-approximated model
@@ -190,9 +190,9 @@ claims:
     abs: 0
   status: reproduced
   evidence: independent
-  note: The second equality of Eq. (89) is exact. The model itself drops B and the gear ratio (gain 1/k_m
-    instead of 1/(k_m K_r)), and its slow pole -k_m^2/(R_a J_t) = -6.19 differs from the true -6.5625
-    by the neglected B_T/J_t = 0.37.
+  note: The second equality of Eq. (89) is exact. The model itself drops $B$ and the gear ratio (gain
+    $1/k_m$ instead of $1/(k_m K_r)$), and its slow pole $-k_m^2/(R_a J_t)$ = -6.19 differs from the true
+    -6.5625 by the neglected $B_T/J_t$ = 0.37.
 - id: ch4.plant.load_inertia
   source: §4.1.3, p. 34
   quantity: M22/K_r^2, link 2 referred to the motor
@@ -203,7 +203,7 @@ claims:
     rel: 0.0001
   status: reproduced
   evidence: independent
-  note: M22/K_r^2 with the printed M22 = 2.3918e-3 kg*m^2.
+  note: $M_{22}/K_r^2$ with the printed $M_{22}$ = 2.3918 × 10⁻³ kg·m².
 - id: ch4.plant.J_t
   source: §4.1.3, p. 34
   quantity: total inertia J_t = J + M22/K_r^2
@@ -214,9 +214,9 @@ claims:
     abs: 1.0e-11
   status: reproduced
   evidence: independent
-  note: J_m + M22/K_r^2 with M22 = 2.3918e-3 kg*m^2 as printed (§4.1.3). The Chapter 2 claim on M22 suspects
-    a unit slip (2.3918e5 g*mm^2 = 2.3918e-4 kg*m^2); with it J_t = 3.02e-8 and the drive is 2.5 times
-    faster (slow pole -16.75).
+  note: $J_m + M_{22}/K_r^2$ with $M_{22}$ = 2.3918 × 10⁻³ kg·m² as printed (§4.1.3). The Chapter 2 claim
+    on $M_{22}$ suspects a unit slip (2.3918 × 10⁵ g·mm² = 2.3918 × 10⁻⁴ kg·m²); with it $J_t$ = 3.02
+    × 10⁻⁸ and the drive is 2.5 times faster (slow pole -16.75).
 - id: ch4.plant.eq87
   source: Eq. (87)
   quantity: numerator, s and constant denominator coefficients of G_omega
@@ -233,9 +233,9 @@ claims:
     rel: 0.0001
   status: reproduced
   evidence: independent
-  note: Reproduced only with the unrounded mean motor constant 2.2809e-3 V*s (Appendix A.3); with Table
-    5.1's 2.28e-3 the numerator and constant term are 9.200e6 and 4.764e6. R_a = 10.9 ohm (multimeter),
-    L_a = 15.002 uH, B_T, J_t as above.
+  note: Reproduced only with the unrounded mean motor constant 2.2809 × 10⁻³ V·s (Appendix A.3); with
+    Table 5.1's 2.28 × 10⁻³ the numerator and constant term are 9.200 × 10⁶ and 4.764 × 10⁶. $R_a$ = 10.9
+    Ω (multimeter), $L_a$ = 15.002 µH, $B_T$, $J_t$ as above.
 - id: ch4.plant.fast_pole
   source: §4.2.1.1, p. 38
   quantity: electrical pole of Eq. (87)
@@ -246,7 +246,7 @@ claims:
     abs: 1000
   status: reproduced
   evidence: independent
-  note: -7.2657e5, printed truncated as -7.26e5.
+  note: -7.2657 × 10⁵, printed truncated as -7.26 × 10⁵.
 - id: ch4.plant.slow_pole
   source: §4.2.1.1, p. 38 (pole-zero plot)
   quantity: slow pole of Eq. (87)
@@ -257,8 +257,8 @@ claims:
     rel: 0.0001
   status: reproduced
   evidence: independent
-  note: Ours -6.56254; the printed -6.5624 is reproduced to the digit with k_m rounded to 2.2809e-3 (as
-    in Appendix A).
+  note: Ours -6.56254; the printed -6.5624 is reproduced to the digit with $k_m$ rounded to 2.2809 × 10⁻³
+    (as in Appendix A).
 - id: ch4.plant.slow_pole_text
   source: §4.2.1.1, p. 38 (text)
   quantity: slow pole of Eq. (92) as stated in the text
@@ -269,15 +269,16 @@ claims:
     abs: 0.01
   status: deviates
   evidence: independent
-  note: 'The text''s ''-4.67'' contradicts Eq. (87)/(92), whose roots are -6.5625 and -7.2657e5, and the
-    same paragraph''s pole-zero reading -6.5624. It would need J_t = 1.083e-7 kg*m^2 (M22 = 3.83e-3 kg*m^2).
-    Cause not found. Tried (Chapter 4 notebook): the 30 g payload of §2.8.5 at the wrist (mean M22 4.98e-4
-    kg*m^2; with the x10 slip of the printed M22 the pole is -3.79, not -4.67); the mean M22 without the
-    slip (-16.69), ten times the mean M11 (-7.37), ten times the largest M22 (at the zero pose, -4.97);
-    and 252 combinations of k_m (A.3 mean, Table 5.1, A.3 slope), R_a (multimeter, A.1 slope), viscous
-    friction (B_T, B_M, B_D), gear ratio (214.28, 198) and these loads. The nearest, -4.61 to -4.77, all
-    need the x10 zero-pose M22 with the A.1 slope resistance and differ in the friction and k_m they need:
-    no one consistent parameter set gives -4.67, and with 252 tries a near value is expected by chance.'
+  note: 'The text''s ''-4.67'' contradicts Eq. (87)/(92), whose roots are -6.5625 and -7.2657 × 10⁵, and
+    the same paragraph''s pole-zero reading -6.5624. It would need $J_t$ = 1.083 × 10⁻⁷ kg·m² ($M_{22}$
+    = 3.83 × 10⁻³ kg·m²). Cause not found. Tried (Chapter 4 notebook): the 30 g payload of §2.8.5 at the
+    wrist (mean $M_{22}$ 4.98 × 10⁻⁴ kg·m²; with the ×10 slip of the printed $M_{22}$ the pole is -3.79,
+    not -4.67); the mean $M_{22}$ without the slip (-16.69), ten times the mean $M_{11}$ (-7.37), ten
+    times the largest $M_{22}$ (at the zero pose, -4.97); and 252 combinations of $k_m$ (A.3 mean, Table
+    5.1, A.3 slope), $R_a$ (multimeter, A.1 slope), viscous friction ($B_T$, $B_M$, $B_D$), gear ratio
+    (214.28, 198) and these loads. The nearest, -4.61 to -4.77, all need the ×10 zero-pose $M_{22}$ with
+    the A.1 slope resistance and differ in the friction and $k_m$ they need: no one consistent parameter
+    set gives -4.67, and with 252 tries a near value is expected by chance.'
 - id: ch4.plant.tau_m
   source: Eq. (90), p. 36
   quantity: electromechanical time constant R_a J/k_m^2
@@ -288,9 +289,10 @@ claims:
     rel: 0.0001
   status: deviates
   evidence: independent
-  note: 'Eq. (90)''s R_a J_t/k_m^2 is 0.1615 s. The printed 2.6955 s is J_t/B_T (claim ch4.plant.tau_m_j_over_b),
-    the ''≈ J/B'' of Eq. (90). That approximation needs k_m^2/R_a << B, but here k_m^2/R_a = 4.8e-7 N*m*s
-    is 17 times B_T: back-EMF damping dominates. The true dominant time constant is 1/6.5625 = 0.152 s.'
+  note: 'Eq. (90)''s $R_a J_t/k_m^2$ is 0.1615 s. The printed 2.6955 s is $J_t/B_T$ (claim {claim}`ch4.plant.tau_m_j_over_b`),
+    the ''$\approx J/B$'' of Eq. (90). That approximation needs $k_m^2/R_a \ll B$, but here $k_m^2/R_a$
+    = 4.8 × 10⁻⁷ N·m·s is 17 times $B_T$: back-EMF damping dominates. The true dominant time constant
+    is 1/6.5625 = 0.152 s.'
 - id: ch4.plant.tau_m_j_over_b
   source: Eq. (90), p. 36
   quantity: the printed tau_m recomputed as J_t/B_T
@@ -301,7 +303,7 @@ claims:
     rel: 0.0001
   status: reproduced
   evidence: independent
-  note: 'What the thesis computed for tau_m: J_t/B_T = 77.09e-9/2.86e-8.'
+  note: 'What the thesis computed for $\tau_m$: $J_t/B_T$ = 77.09 × 10⁻⁹ / (2.86 × 10⁻⁸).'
 - id: ch4.plant.tau_e
   source: Eq. (91), p. 36
   quantity: electrical time constant L_a/R_a
@@ -312,7 +314,7 @@ claims:
     rel: 0.0001
   status: reproduced
   evidence: independent
-  note: L_a/R_a with the multimeter R_a.
+  note: $L_a/R_a$ with the multimeter $R_a$.
 - id: ch4.fig4_3.rise
   source: §4.1.3, Fig. 4.3
   quantity: 'open-loop 1 V step: rise time (10-90 %)'
@@ -347,7 +349,7 @@ claims:
     abs: 0.01
   status: reproduced
   evidence: independent
-  note: 'DC gain of Eq. (87): k_m/(K_r (B_T R_a + k_m^2)) per volt.'
+  note: 'DC gain of Eq. (87): $k_m/(K_r (B_T R_a + k_m^2))$ per volt.'
 - id: ch4.fig4_4.measured
   source: §4.1.3, Fig. 4.4
   quantity: measured 5 V drive step responses (500-900 us sampling)
@@ -358,12 +360,13 @@ claims:
     rel: 0
   status: not-reproducible
   evidence: simulation-vs-measurement
-  note: The measured step responses (5 V, sampled at 500-900 us) are not published. The notebook shows
-    the linear model at 5 V and a SIMULATED nonlinear drive (Coulomb friction tau_T,dry, break-away at
-    k_m * 95 mA). The simulation shows that a 5 V step cannot produce a visible stiction notch (459 mA
-    stall current passes the 95 mA break-away within a microsecond); Coulomb friction lowers the top speed
-    from 9.65 to 9.05 rad/s. A notch appears with a gradually rising input (stuck until 1.04 V), or as
-    a sensor artefact (a 0.05 deg encoder differenced at 500-900 us reads zero for the first ~5 ms).
+  note: The measured step responses (5 V, sampled at 500-900 µs) are not published. The notebook shows
+    the linear model at 5 V and a SIMULATED nonlinear drive (Coulomb friction $\tau_{T,\mathrm{dry}}$,
+    break-away at $k_m \cdot 95\,\mathrm{mA}$). The simulation shows that a 5 V step cannot produce a
+    visible stiction notch (459 mA stall current passes the 95 mA break-away within a microsecond); Coulomb
+    friction lowers the top speed from 9.65 to 9.05 rad/s. A notch appears with a gradually rising input
+    (stuck until 1.04 V), or as a sensor artefact (a 0.05° encoder differenced at 500-900 µs reads zero
+    for the first ~5 ms).
 - id: ch4.eq93.gain
   source: Eq. (93)
   quantity: 'first-order reduction: DC-gain-preserving numerator'
@@ -374,7 +377,7 @@ claims:
     abs: 0.01
   status: reproduced
   evidence: independent
-  note: 'DC gain of Eq. (87) times the slow pole: 1.9303 * 6.5625.'
+  note: 'DC gain of Eq. (87) times the slow pole: 1.9303 × 6.5625.'
 - id: ch4.eq93.pole
   source: Eq. (93)
   quantity: 'first-order reduction: pole (s + p)'
@@ -385,7 +388,7 @@ claims:
     abs: 0.001
   status: reproduced
   evidence: independent
-  note: The slow pole of Eq. (87) (-6.5625); neglecting L_a gives -6.56248.
+  note: The slow pole of Eq. (87) (-6.5625); neglecting $L_a$ gives -6.56248.
 - id: ch4.inner.p_gain
   source: §4.2.1.1, Fig. 4.8
   quantity: proportional velocity gain (ours - least gain meeting t_r <= 4.8 ms)
@@ -431,7 +434,7 @@ claims:
     abs: 0.002
   status: deviates
   evidence: independent
-  note: 1/(1 + 35.9 * 1.9303) = 0.0142, which rounds to 0.01, not 0.02. A gain of 25.4 would give 0.02
+  note: 1/(1 + 35.9 × 1.9303) = 0.0142, which rounds to 0.01, not 0.02. A gain of 25.4 would give 0.02
     (the text first tries lower gains); or the error was read from the plot.
 - id: ch4.inner.origin_lag
   source: §4.2.1.1, p. 40
@@ -447,7 +450,7 @@ claims:
     abs: 0.1
   status: deviates
   evidence: independent
-  note: '''Ideally a pole and a zero placed at 0'': the limit z, p -> 0 of K (s+z)/(s+p) is the P loop
+  note: '''Ideally a pole and a zero placed at 0'': the limit z, p → 0 of K (s+z)/(s+p) is the P loop
     judged against a final value of 1 (K = 35.9): 5.06 ms and 11.14 ms. The printed 5.2/11.5 ms are 3
     % longer; the thesis''s actual near-origin placement and gain are not given, so the residual cannot
     be pinned down.'
@@ -461,7 +464,7 @@ claims:
     abs: 0.1
   status: reproduced
   evidence: independent
-  note: 10-90 % on Eq. (93) with C_1 (1.44 ms; full Eq. (87) gives the same).
+  note: 10-90 % on Eq. (93) with $C_1$ (1.44 ms; full Eq. (87) gives the same).
 - id: ch4.inner.lag_settling
   source: §4.2.1.1, Fig. 4.10
   quantity: 'lag velocity loop: settling time'
@@ -497,7 +500,7 @@ claims:
     abs: 0.001
   status: reproduced
   evidence: independent
-  note: 'Not exactly zero: a lag leaves 1/(1 + 1100 * 1.9303) = 4.7e-4.'
+  note: 'Not exactly zero: a lag leaves 1/(1 + 1100 × 1.9303) = 4.7 × 10⁻⁴.'
 - id: ch4.outer.eq97
   source: Eq. (97)
   quantity: G_theta coefficients [b1, b0, a2, a1] of (b1 s + b0)/(s^3 + a2 s^2 + a1 s)
@@ -516,7 +519,7 @@ claims:
     rel: 0.001
   status: reproduced
   evidence: independent
-  note: Derived as C_1 G/(s (1 + C_1 G)) with the reduced plant Eq. (93); tolerance rel 1e-3 (one unit
+  note: Derived as $C_1 G/(s (1 + C_1 G))$ with the reduced plant Eq. (93); tolerance rel 10⁻³ (one unit
     of 1393).
 - id: ch4.outer.k1_rise
   source: §4.2.1.2, Fig. 4.12
@@ -539,7 +542,7 @@ claims:
     abs: 0.01
   status: reproduced
   evidence: independent
-  note: '2 % band (a dominant pole at about -1 s^-1: ln 50 = 3.91 s).'
+  note: '2 % band (a dominant pole at about -1 s⁻¹: ln 50 = 3.91 s).'
 - id: ch4.outer.rise
   source: §4.2.1.2, Fig. 4.14
   quantity: 'position loop (K = 112.26): rise time'
@@ -590,7 +593,7 @@ claims:
     abs: 0.0001
   status: reproduced
   evidence: independent
-  note: 'Zero-order hold of C_1 at 800 us: gain 110, zero 0.95212, pole 0.99521. The matched-pole-zero
+  note: 'Zero-order hold of $C_1$ at 800 µs: gain 110, zero 0.95212, pole 0.99521. The matched-pole-zero
     and Tustin maps give zero 0.9531 and gain 112.4, so the printed Eq. (99) is the ZOH map, as stated.'
 - id: ch4.digital.inner_rise
   source: §4.2.2, Fig. 4.16
@@ -602,10 +605,10 @@ claims:
     abs: 0.05
   status: deviates
   evidence: independent
-  note: 'Depends on the discretization. A sampled loop (ZOH plant at 800 us) crosses both 10 % and 90
+  note: 'Depends on the discretization. A sampled loop (ZOH plant at 800 µs) crosses both 10 % and 90
     % at the first sample: python-control reports 0 (0.8 ms at best). The hybrid loop (continuous drive
-    Eq. (87), D_1 sampling and holding - a Simulink model with a discrete controller) rises in 0.575 ms;
-    the printed 0.5 ms is that, truncated (or read from the plot).'
+    Eq. (87), $D_1$ sampling and holding - a Simulink model with a discrete controller) rises in 0.575
+    ms; the printed 0.5 ms is that, truncated (or read from the plot).'
 - id: ch4.digital.inner_settling
   source: §4.2.2, Fig. 4.16
   quantity: 'discrete velocity loop: settling time'
@@ -630,9 +633,9 @@ claims:
     abs: 0.1
   status: reproduced
   evidence: independent
-  note: 'Reproduced by the hybrid loop (continuous drive Eq. (87) with D_1: 11.20 %); sampling with the
-    reduced plant Eq. (93) gives 11.24 %, with the full Eq. (87) 11.05 %. The overshoot is the first sample:
-    110 V applied for 0.8 ms.'
+  note: 'Reproduced by the hybrid loop (continuous drive Eq. (87) with $D_1$: 11.20 %); sampling with
+    the reduced plant Eq. (93) gives 11.24 %, with the full Eq. (87) 11.05 %. The overshoot is the first
+    sample: 110 V applied for 0.8 ms.'
 - id: ch4.digital.outer_rise
   source: §4.2.2, Fig. 4.17
   quantity: 'discrete position loop: rise time'
@@ -643,8 +646,8 @@ claims:
     abs: 1
   status: reproduced
   evidence: independent
-  note: 'Multirate hybrid: D_1 at 800 us, D_2 at 3.2 ms, continuous drive (14.6 ms). Sampled at 3.2 ms
-    only it would be 12.8 ms.'
+  note: 'Multirate hybrid: $D_1$ at 800 µs, $D_2$ at 3.2 ms, continuous drive (14.6 ms). Sampled at 3.2
+    ms only it would be 12.8 ms.'
 - id: ch4.digital.outer_settling
   source: §4.2.2, Fig. 4.17
   quantity: 'discrete position loop: settling time'
@@ -655,14 +658,14 @@ claims:
     abs: 1
   status: deviates
   evidence: independent
-  note: 'The fully digital multirate hybrid loop (D1 at 800 us, D2 at 3.2 ms, continuous drive) settles
-    (2 %) at 28.3 ms, 9 % later than printed; D1 by Tustin or matched pole-zero 28.3 ms, D2 at 800 us
-    33.8 ms, seen at the 3.2 ms samples 28.8 ms, and it settles by 26.5 ms only in a 2.5 % band. Tested:
-    the continuous velocity loop C1 with only the position controller sampled (D2 at 3.2 ms) rises in
-    13.5 ms and settles in 26.1 ms, both printed values (14, 26 ms) to their digit, and it is the only
-    variant tried that gives both. §4.2.2 says only the lag compensator needed converting; the printed
-    Fig. 4.17 numbers are those of a loop in which the position controller alone is sampled. Ours stays
-    the fully digital loop that the firmware runs.'
+  note: 'The fully digital multirate hybrid loop ($D_1$ at 800 µs, $D_2$ at 3.2 ms, continuous drive)
+    settles (2 %) at 28.3 ms, 9 % later than printed; $D_1$ by Tustin or matched pole-zero 28.3 ms, $D_2$
+    at 800 µs 33.8 ms, seen at the 3.2 ms samples 28.8 ms, and it settles by 26.5 ms only in a 2.5 % band.
+    Tested: the continuous velocity loop $C_1$ with only the position controller sampled ($D_2$ at 3.2
+    ms) rises in 13.5 ms and settles in 26.1 ms, both printed values (14, 26 ms) to their digit, and it
+    is the only variant tried that gives both. §4.2.2 says only the lag compensator needed converting;
+    the printed Fig. 4.17 numbers are those of a loop in which the position controller alone is sampled.
+    Ours stays the fully digital loop that the firmware runs.'
 - id: ch4.digital.eq101
   source: Eq. (101)
   quantity: inner-loop difference equation
@@ -674,9 +677,9 @@ claims:
     abs: 0
   status: reproduced
   evidence: independent
-  note: Derived from D_1(z) = K (z - z0)/(z - p0) by z^-1 -> one-sample delay, with our ZOH coefficients
-    at the printed 4 decimals. Iterated sample by sample it matches python-control's simulation of D_1
-    to 1e-9. The printed 4-decimal coefficients give a DC gain of 1097.7 instead of 1100.
+  note: Derived from $D_1(z) = K (z - z_0)/(z - p_0)$ by $z^{-1}$ → one-sample delay, with our ZOH coefficients
+    at the printed 4 decimals. Iterated sample by sample it matches python-control's simulation of $D_1$
+    to 10⁻⁹. The printed 4-decimal coefficients give a DC gain of 1097.7 instead of 1100.
 - id: ch4.digital.eq102
   source: Eq. (102)
   quantity: outer-loop difference equation
@@ -688,7 +691,8 @@ claims:
     abs: 0
   status: reproduced
   evidence: independent
-  note: 'A gain needs no conversion (Eq. (100)): u[k] = 112.26 e[k], derived from D_2(z) the same way.'
+  note: 'A gain needs no conversion (Eq. (100)): $u[k] = 112.26\, e[k]$, derived from $D_2(z)$ the same
+    way.'
 - id: ch4.req.sample_rate
   source: §4.1, p. 28
   quantity: the sampling rate of the 800 us worst-case loop ('800[us] or 1.25[kHz]')
@@ -700,7 +704,7 @@ claims:
     rel: 1.0e-09
   status: reproduced
   evidence: independent
-  note: 1/800 us.
+  note: 1/800 µs.
 - id: ch4.inner.zeta_text
   source: §4.2.1.1, p. 38
   quantity: damping ratio for M_p < 20 % as restated in the velocity-loop design ('zeta = .46')
@@ -712,7 +716,7 @@ claims:
     abs: 0.005
   status: reproduced
   evidence: independent
-  note: 0.45595 rounds to 0.46 at two digits (Eq. (57) prints 0.457, ch4.req.zeta_inner).
+  note: 0.45595 rounds to 0.46 at two digits (Eq. (57) prints 0.457, {claim}`ch4.req.zeta_inner`).
 - id: ch4.req.sigma_outer_text
   source: §4.2.1.2, p. 42
   quantity: position-loop decay sigma = ln(1%)/t_s as restated in the outer-loop design
@@ -724,10 +728,10 @@ claims:
     abs: 0.01
   status: deviates
   evidence: independent
-  note: 'The magnitude is right (ln(0.01)/0.096 = -47.97), the sign is not: Eq. (63) prints -47.9 for
-    the same formula, Eq. (58) +192 for its inner-loop counterpart (ch4.req.sigma_inner). As a decay rate
-    (poles left of -sigma) the positive value is the usual convention, so the slip is in the formula ln(1%)/t_s,
-    which needs a minus sign.'
+  note: 'The magnitude is right ($\ln(0.01)/0.096$ = -47.97), the sign is not: Eq. (63) prints -47.9 for
+    the same formula, Eq. (58) +192 for its inner-loop counterpart ({claim}`ch4.req.sigma_inner`). As
+    a decay rate (poles left of $-\sigma$) the positive value is the usual convention, so the slip is
+    in the formula $\ln(1\%)/t_s$, which needs a minus sign.'
 - id: ch4.req.max_speed
   source: §4.1, p. 28
   quantity: top speed of the drive (identified model, 5 V supply, Coulomb friction) against 'the maximum
@@ -741,7 +745,7 @@ claims:
   evidence: independent
   note: §4.1's 'less approximately 8 rad/s' is exceeded by the identified model at the 5 V supply (9.05
     rad/s with the total Coulomb friction, 9.65 rad/s without); Table 5.1's 7.6 rad/s satisfies it. The
-    gap is the one investigated at appA.t51.omega_max.
+    gap is the one investigated at {claim}`appA.t51.omega_max`.
 - id: ch4.model.poles_real
   source: §4.1.3, p. 36
   quantity: 'both roots of Eq. (88) are real and negative with the Eq. (87) numbers ((R_a J_t)^2 - 4 L_a
@@ -754,7 +758,7 @@ claims:
     abs: 0
   status: reproduced
   evidence: independent
-  note: The discriminant is positive by a factor of about 5e4 (printed in the cell).
+  note: The discriminant is positive by a factor of about 5 × 10⁴ (printed in the cell).
 - id: ch4.model.p1_approx
   source: §4.1.3, p. 36
   quantity: 'the approximation p1 = -k_m^2/(R_a J_t), against the exact slow pole of Eq. (87) (thesis
@@ -768,9 +772,9 @@ claims:
   status: deviates
   evidence: independent
   note: 'The approximation gives -6.188, 5.7 % from the exact -6.5625. Cause tested in the cell: Eq. (88)-(89)
-    drop the viscous friction B_T; B_T R_a/k_m^2 = 0.060, and with it kept, -(k_m^2 + B_T R_a)/(R_a J_t)
-    = -6.5625, within 1e-5 of the exact pole. The condition L_a << R_a^2 J/k_m^2 holds by a factor of
-    about 1e5, so the inductance is not the cause.'
+    drop the viscous friction $B_T$; $B_T R_a/k_m^2$ = 0.060, and with it kept, $-(k_m^2 + B_T R_a)/(R_a
+    J_t)$ = -6.5625, within 10⁻⁵ of the exact pole. The condition $L_a \ll R_a^2 J/k_m^2$ holds by a factor
+    of about 10⁵, so the inductance is not the cause.'
 - id: ch4.model.p2_approx
   source: §4.1.3, p. 36
   quantity: 'the approximation p2 = -R_a/L_a, against the electrical pole of Eq. (87) (thesis implies
@@ -783,7 +787,7 @@ claims:
     abs: 1000
   status: reproduced
   evidence: independent
-  note: -R_a/L_a = -7.2658e5 against the exact -7.2657e5, printed -7.26e5 (ch4.plant.fast_pole).
+  note: $-R_a/L_a$ = -7.2658 × 10⁵ against the exact -7.2657 × 10⁵, printed -7.26 × 10⁵ ({claim}`ch4.plant.fast_pole`).
 - id: ch4.digital.outer_period
   source: §4.2.2, Eq. (100), p. 44
   quantity: 'outer-loop sampling period from ''at least 6 samples should be encountered before passing
@@ -796,7 +800,7 @@ claims:
     abs: 0.005
   status: reproduced
   evidence: independent
-  note: 19.2 ms / 6 = 3.2 ms, Eq. (60) and the rule of §4.1 (the firmware's own period is ch5.firmware.outer_period).
+  note: 19.2 ms / 6 = 3.2 ms, Eq. (60) and the rule of §4.1 (the firmware's own period is {claim}`ch5.firmware.outer_period`).
 - id: ch4.digital.bode_match
   source: §4.2.2, Fig. 4.15
   quantity: 'largest difference of the Bode magnitudes of D1 (ZOH, 800 us) and C1 up to the Nyquist frequency
@@ -810,4 +814,4 @@ claims:
   status: reproduced
   evidence: independent
   note: The tolerance, 0.5 dB, is about what a Bode plot of the printed size shows; the phases differ
-    by at most 0.8 deg.
+    by at most 0.8°.

@@ -13,9 +13,10 @@ claims:
     rel: 0.02
   status: reproduced
   evidence: companion
-  note: 'Ours is the rate the firmware actually programs: 16 MHz / (8 x (UBRR0 + 1)) with U2X0 and UBRR0
-    = 34, i.e. 57142.9 bit/s, -0.79 % from nominal; an 8N1 receiver tolerates about +-2 %, which is the
-    tolerance.  (Arduino''s HardwareSerial programs UBRR0 = 16 without U2X0 at this rate, +2.1 %.)'
+  note: 'Ours is the rate the firmware actually programs: 16 MHz / (8 × (`UBRR0` + 1)) with `U2X0` and
+    `UBRR0` = 34, i.e. 57142.9 bit/s, -0.79 % from nominal; an 8N1 receiver tolerates about ±2 %, which
+    is the tolerance.  (Arduino''s HardwareSerial programs `UBRR0` = 16 without `U2X0` at this rate, +2.1
+    %.)'
 - id: ch5.firmware.loop_period
   source: §5.3, p. 52; Eq. (52), p. 29
   quantity: fixed loop time of the joint controllers (the inner-loop sampling period)
@@ -30,7 +31,7 @@ claims:
   status: reproduced
   evidence: companion
   note: 'Ours is the mean period between rising edges of the probe pin PB0, measured cycle-exactly in
-    simavr over six deterministic runs of randomised hostile serial traffic (mbotlib.controller.traffic:
+    simavr over six deterministic runs of randomised hostile serial traffic (`mbotlib.controller.traffic`:
     every command, malformed lines, random bytes, real-time bytes anywhere, status queries; seeds 400-405);
     here one ATmega328P runs all six joints (the thesis: two per joint-controller ATmega328).'
 - id: ch5.firmware.loop_period_range
@@ -80,14 +81,14 @@ claims:
   status: reproduced
   evidence: companion
   note: 'The worst over six deterministic runs on the simulated ATmega328P at 16 MHz of randomised hostile
-    traffic (mbotlib.controller.traffic.hostile_script, seeds 400-405: every command in and out of the
-    limits, malformed lines, random bytes, the real-time bytes anywhere, status queries; tests/test_firmware_safety.py
-    asserts <= 200 us and no overrun); the tick''s budget is 200 us.  Fixed-point difference equations
-    (16 x 16-bit products, byte shifts, no division or float), the six joints in assembly, the outer loops
+    traffic (`mbotlib.controller.traffic.hostile_script`, seeds 400-405: every command in and out of the
+    limits, malformed lines, random bytes, the real-time bytes anywhere, status queries; `tests/test_firmware_safety.py`
+    asserts ≤ 200 µs and no overrun); the tick''s budget is 200 µs.  Fixed-point difference equations
+    (16 × 16-bit products, byte shifts, no division or float), the six joints in assembly, the outer loops
     staggered over the ticks, the streamed reference and the hard-limit checks spread over the ticks that
-    have room.  An earlier floating-point version took 698 us at worst; an earlier version of this firmware,
-    whose reset and stop paths ran in the tick, 225-228 us under this traffic (and one seed of six overran:
-    period 798.5-801.5 us).'
+    have room.  An earlier floating-point version took 698 µs at worst; an earlier version of this firmware,
+    whose reset and stop paths ran in the tick, 225-228 µs under this traffic (and one seed of six overran:
+    period 798.5-801.5 µs).'
 - id: ch5.driver.stall_current
   source: §5.3, p. 52
   quantity: stall current of one motor at the 5 V drive supply, V/R_a, against the motor driver IC's 0.6
@@ -99,8 +100,8 @@ claims:
   tolerance: {}
   status: reproduced
   evidence: independent
-  note: '5 V / 10.9 ohm = 0.459 A: the driver carries a stalled motor with 24 % margin (at 11.517 ohm,
-    the Table A.1 slope, 0.434 A).'
+  note: '5 V / 10.9 Ω = 0.459 A: the driver carries a stalled motor with 24 % margin (at 11.517 Ω, the
+    Table A.1 slope, 0.434 A).'
 - id: ch5.power.drive_supply
   source: §5.3, p. 52
   quantity: all six motors stalled at 5 V, 6 V/R_a, against the drive supply's 4 A
@@ -124,6 +125,6 @@ claims:
   status: reproduced
   evidence: independent
   note: '13 ADC clock cycles per normal conversion (ATmega328P datasheet, §24.4; 25 for the first) at
-    16 MHz/128 = 125 kHz: 104 us. The prescaler of 128 is what the Arduino core''s init() sets for a 16
-    MHz clock (the firmware of §5.4 uses the Arduino library); the datasheet allows a 50-200 kHz ADC clock
-    for 10-bit resolution, i.e. 65-260 us per conversion.'
+    16 MHz/128 = 125 kHz: 104 µs. The prescaler of 128 is what the Arduino core''s `init()` sets for a
+    16 MHz clock (the firmware of §5.4 uses the Arduino library); the datasheet allows a 50-200 kHz ADC
+    clock for 10-bit resolution, i.e. 65-260 µs per conversion.'

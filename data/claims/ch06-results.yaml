@@ -13,8 +13,8 @@ claims:
   evidence: independent
   note: 'The path of Fig. 6.1 is not given, so the figure and its 0.08 m threshold cannot be recomputed.
     The notebook shows the same analysis on a vertical path through the workspace: the manipulability
-    falls to zero at the stretched-arm boundary |p| = a3 + d5 = 110 mm (the q = 0 singularity the thesis
-    names), and the 0.08 m mark is drawn for comparison.'
+    falls to zero at the stretched-arm boundary $\lVert p \rVert = a_3 + d_5$ = 110 mm (the $q = 0$ singularity
+    the thesis names), and the 0.08 m mark is drawn for comparison.'
 - id: ch6.fig6_4.z_error_largest
   source: §6.3, Fig. 6.4
   quantity: 'the largest Cartesian tracking error is along z, resolved-rate helix tracking (thesis implies
@@ -29,13 +29,13 @@ claims:
   note: 'Not reproducible: the claim rests on a path and a start pose the text does not give (the ''wave
     like trajectory'' is read here as one turn of a helix; no start configuration is printed). What could
     be tested was: (1) the start pose: in all eight inverse-kinematics branches of the path''s first point
-    the largest open-loop error is along y (39-47 um in x, 56-57 um in y, 2-28 um in z, the Euler error
+    the largest open-loop error is along y (39-47 µm in x, 56-57 µm in y, 2-28 µm in z, the Euler error
     of the 10 ms step); (2) the joint servo dynamics: each joint following its resolved-rate angles through
-    the digital cascade of §4.2 (D1 at 800 us, D2 at 3.2 ms, velocity feed-forward, 5 V supply, Coulomb
-    friction and stiction; resolved_rate.through_servos) lags by less than 0.4 mrad and leaves the largest
-    error along y (57-58 um, z 5-28 um); (3) closing the loop on position removes the error altogether.
-    None makes z the largest. Earlier this entry recorded ours = 0 (deviates) from the kinematic run alone;
-    it is now not-reproducible because the remaining explanation (another path) cannot be tested.'
+    the digital cascade of §4.2 ($D_1$ at 800 µs, $D_2$ at 3.2 ms, velocity feed-forward, 5 V supply,
+    Coulomb friction and stiction; `resolved_rate.through_servos`) lags by less than 0.4 mrad and leaves
+    the largest error along y (57-58 µm, z 5-28 µm); (3) closing the loop on position removes the error
+    altogether. None makes z the largest. Earlier this entry recorded ours = 0 (deviates) from the kinematic
+    run alone; it is now not-reproducible because the remaining explanation (another path) cannot be tested.'
 - id: ch6.fig6_7.position_error_discrete
   source: §6.4, Fig. 6.7
   quantity: max |position error|, LSPB 0 -> 0.5 rad in 0.5 s, digital cascade (D1 at 800 us, D2 at 3.2
@@ -58,12 +58,12 @@ claims:
   tolerance: {}
   status: deviates
   evidence: independent
-  note: The digital loop (D1, D2 with ZOH) exceeds 0.02 rad/s for 0.4 % of the run, peaking at 0.029 rad/s
-    at the first outer-loop sample (t = 3.2 ms, before the position loop updates its speed command) and
-    briefly where the blends switch the acceleration; the continuous loop stays within 0.0053 rad/s (ch6.fig6_7.velocity_error_continuous).
-    The continuous cascade meets the bound (ch6.fig6_7.velocity_error_continuous, 0.0053 rad/s), so the
-    printed bound fits a continuous model; the text does not say which model its Fig. 6.7 ran, so the
-    cause is not established.
+  note: The digital loop ($D_1$, $D_2$ with ZOH) exceeds 0.02 rad/s for 0.4 % of the run, peaking at 0.029
+    rad/s at the first outer-loop sample (t = 3.2 ms, before the position loop updates its speed command)
+    and briefly where the blends switch the acceleration; the continuous loop stays within 0.0053 rad/s
+    ({claim}`ch6.fig6_7.velocity_error_continuous`). The continuous cascade meets the bound ({claim}`ch6.fig6_7.velocity_error_continuous`,
+    0.0053 rad/s), so the printed bound fits a continuous model; the text does not say which model its
+    Fig. 6.7 ran, so the cause is not established.
 - id: ch6.fig6_7.position_error_continuous
   source: §6.4, Fig. 6.7
   quantity: max |position error|, same trajectory, continuous cascade (C1, C2)
@@ -98,11 +98,11 @@ claims:
     rel: 0.25
   status: deviates
   evidence: independent
-  note: 'The conclusion''s ''velocity with an error of 0.0018'' is 16x below the simulated peak velocity
+  note: 'The conclusion''s ''velocity with an error of 0.0018'' is 16 times below the simulated peak velocity
     error (0.029 rad/s digital, 0.0053 rad/s continuous) and contradicts §6.4''s ''less than 0.02 rad/s'',
     which the simulation supports. Cause not found: no simulated error is near 0.0018 (velocity 0.029
-    digital, 0.0053 continuous rad/s; position 1.2e-4 and 3.3e-5 rad); its digits are those of §6.4''s
-    position bound 1.8e-4 rad moved by one place.'
+    digital, 0.0053 continuous rad/s; position 1.2 × 10⁻⁴ and 3.3 × 10⁻⁵ rad); its digits are those of
+    §6.4''s position bound 1.8 × 10⁻⁴ rad moved by one place.'
 - id: ch6.conclusion.position_error
   source: §7.2
   quantity: position tracking error of the simulated LSPB test (digital cascade), against the value the
@@ -115,11 +115,11 @@ claims:
     rel: 0.25
   status: deviates
   evidence: independent
-  note: 'The conclusion''s ''position with an error of 0.018 [rads^-1]'' is 145x the simulated peak position
-    error (1.2e-4 rad) and carries a velocity unit; §6.4''s ''less than 1.8e-4 rad'' is what the simulation
-    supports. Cause not found: no simulated error is near 0.018 in either unit (position 1.2e-4 rad digital,
-    3.3e-5 continuous; velocity 0.029 and 0.0053 rad/s); 0.018 has the digits of §6.4''s position bound
-    1.8e-4 rad.'
+  note: 'The conclusion''s ''position with an error of 0.018 [rads⁻¹]'' is 145 times the simulated peak
+    position error (1.2 × 10⁻⁴ rad) and carries a velocity unit; §6.4''s ''less than 1.8 × 10⁻⁴ rad''
+    is what the simulation supports. Cause not found: no simulated error is near 0.018 in either unit
+    (position 1.2 × 10⁻⁴ rad digital, 3.3 × 10⁻⁵ continuous; velocity 0.029 and 0.0053 rad/s); 0.018 has
+    the digits of §6.4''s position bound 1.8 × 10⁻⁴ rad.'
 - id: ch6.fig6_8.measured
   source: §6.4, Fig. 6.8
   quantity: the recorded position datasets M1..M6 of the joint actuator following the 1 deg -> 57 deg
@@ -147,13 +147,13 @@ claims:
   evidence: simulation-vs-measurement
   note: 'SIMULATED, not measured: the thesis''s controller (Eq. (101)-(102), fixed point, 14-bit sensor)
     on our drive model; the tolerance is the thesis''s "approximately".  Of the size measured, and the
-    cause is identified: the velocity loop hunts in a saturated limit cycle (drive at +-5 V in 70 % of
+    cause is identified: the velocity loop hunts in a saturated limit cycle (drive at ±5 V in 70 % of
     the ticks; a 4.6 mrad mean lag during the cruise plus a ripple of about 1 mrad).  Two causes, each
-    worth about 3 mrad in the Python loop: D1 was designed for the printed M22, ten times the mean inertia,
-    and is unstable in the small with the mean (largest pole 1.78 even with the exact speed); and one
-    count per tick of speed quantization is 53 V at the gain of 110.  With the printed inertia and an
-    ideal sensor the same run tracks to 0.3 mrad.  simulate_cascade of the same loop: 7.0 mrad.  Depends
-    on the reconstructed d5 through the mean link inertia.'
+    worth about 3 mrad in the Python loop: $D_1$ was designed for the printed $M_{22}$, ten times the
+    mean inertia, and is unstable in the small with the mean (largest pole 1.78 even with the exact speed);
+    and one count per tick of speed quantization is 53 V at the gain of 110.  With the printed inertia
+    and an ideal sensor the same run tracks to 0.3 mrad.  `simulate_cascade` of the same loop: 7.0 mrad.  Depends
+    on the reconstructed $d_5$ through the mean link inertia.'
 - id: ch6.fig6_5.z_joints
   source: §6.3, Fig. 6.5
   quantity: 'the two joints whose motion contributes most to the z motion of the resolved-rate helix (joint
@@ -187,8 +187,7 @@ claims:
     abs: 0.5
   status: deviates
   evidence: independent
-  note: 0.5 rad is 28.65 deg; the text rounds it to 30 deg. The simulation uses the radian value (0.5
-    rad).
+  note: 0.5 rad is 28.65°; the text rounds it to 30°. The simulation uses the radian value (0.5 rad).
 - id: ch6.fig6_8.degrees
   source: §6.4, p. 60
   quantity: start and end of the measured test trajectory in degrees ('0.0175[rad] to 1[rad] (1[Deg] to
@@ -205,4 +204,4 @@ claims:
     abs: 0.5
   status: reproduced
   evidence: independent
-  note: 0.0175 rad = 1.003 deg and 1 rad = 57.30 deg.
+  note: 0.0175 rad = 1.003° and 1 rad = 57.30°.
