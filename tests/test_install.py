@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -17,20 +18,43 @@ ROOT = Path(__file__).resolve().parents[1]
 SOURCES = ("pyproject.toml", "README.md", "LICENSE", "mbotlib", "data")
 
 
+#: What setuptools prints when the configuration uses something it deprecates (the licence
+#: as a TOML table, data directories left out of ``packages``, ...).
+DEPRECATED = re.compile(r"^.*(DeprecationWarning|_Warning|is deprecated).*$", re.MULTILINE)
+
+
 @pytest.fixture(scope="module")
-def wheel(tmp_path_factory: pytest.TempPathFactory) -> Path:
+def build(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, str]:
     """The wheel of a copy of the sources (no build/ left in the clone), built offline with
-    the environment's setuptools."""
+    the environment's setuptools, and what the build printed."""
     source = tmp_path_factory.mktemp("source")
     for name in SOURCES:
         copy = shutil.copytree if (ROOT / name).is_dir() else shutil.copy2
         copy(ROOT / name, source / name)
     out = tmp_path_factory.mktemp("wheel")
-    subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps",
-                    "--no-build-isolation", "--no-index", "-w", str(out), str(source)],
-                   check=True, cwd=out)
+    result = subprocess.run([sys.executable, "-m", "pip", "wheel", "-v", "--no-deps",
+                             "--no-build-isolation", "--no-index", "-w", str(out), str(source)],
+                            check=True, cwd=out, capture_output=True, text=True)
     (found,) = out.glob("mbotlib-*.whl")
-    return found
+    return found, result.stdout + result.stderr
+
+
+@pytest.fixture(scope="module")
+def wheel(build: tuple[Path, str]) -> Path:
+    return build[0]
+
+
+def test_the_build_warns_of_nothing_deprecated(build: tuple[Path, str]) -> None:
+    found = [m.group(0).strip() for m in DEPRECATED.finditer(build[1])]
+    assert not found, found
+
+
+def test_the_wheel_declares_its_licence(wheel: Path) -> None:
+    wheel_zip = zipfile.ZipFile(wheel)
+    (metadata,) = [n for n in wheel_zip.namelist() if n.endswith(".dist-info/METADATA")]
+    text = wheel_zip.read(metadata).decode()
+    assert "License-Expression: MIT" in text and "License-File: LICENSE" in text
+    assert any(n.endswith(".dist-info/licenses/LICENSE") for n in wheel_zip.namelist())
 
 
 def test_the_wheel_carries_the_data_and_not_the_firmware(wheel: Path) -> None:
