@@ -13,7 +13,7 @@ DEBIAN_PACKAGES := gcc-avr avr-libc arduino-core-avr simavr libsimavr-dev \
                    g++ make clang libclang-rt-14-dev python3-venv \
                    chromium fonts-noto-color-emoji
 
-.PHONY: book test lint debs venv clean ledger notebooks bench firmware pdf
+.PHONY: book test lint debs venv clean ledger notebooks bench firmware pdf lab
 
 # The notebooks run in parallel into the execution cache (cleared when mbotlib/, data/ or the
 # environment change), then the build reads it; its kernels draw figures inline, not Agg.
@@ -78,6 +78,23 @@ $(STAMP): requirements.txt pyproject.toml
 	$(VENV)/bin/pip install -q --upgrade pip
 	$(VENV)/bin/pip install --progress-bar off -r requirements.txt
 	$(VENV)/bin/pip install -q --no-deps --no-build-isolation -e .
+	touch $@
+
+# JupyterLab on the notebooks, with the venv's Python as their kernel (mbotlib importable, figures
+# inline).  JupyterLab (requirements-lab.txt, pinned as requirements.txt) is installed into the
+# venv on first use, not by `make test`; the kernel is declared in _build/lab (JUPYTER_PATH comes
+# first), so no other Jupyter installation's "python3" kernel can take its place.
+# As root (a container) it passes --allow-root.  Extra options: make lab LAB_ARGS="--no-browser".
+LAB_STAMP := $(VENV)/.lab-installed
+LAB_ARGS ?=
+lab: venv $(LAB_STAMP)
+	$(PY) -m ipykernel install --prefix _build/lab --name python3 --display-name "Python 3 (mbot-book .venv)" >/dev/null
+	JUPYTER_PATH=$(CURDIR)/_build/lab/share/jupyter MPLBACKEND=module://matplotlib_inline.backend_inline \
+	    $(VENV)/bin/jupyter lab --ServerApp.root_dir=$(CURDIR) --LabApp.default_url=/lab/tree/notebooks \
+	    $$([ "$$(id -u)" != 0 ] || echo --allow-root) $(LAB_ARGS)
+
+$(LAB_STAMP): requirements-lab.txt
+	$(VENV)/bin/pip install --progress-bar off -r requirements-lab.txt
 	touch $@
 
 # Re-execute notebooks in place (keeps only the outputs nbval compares).
