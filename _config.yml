@@ -30,7 +30,8 @@ launch_buttons:
   thebe: false
 
 sphinx:
-  local_extensions: {thesis_bibliography: book/_ext, thesis_numbers: book/_ext, meshcat_viewer: book/_ext}
+  local_extensions: {thesis_bibliography: book/_ext, thesis_numbers: book/_ext, meshcat_viewer: book/_ext,
+                     book_downloads: book/_ext}
   config:
     # The complete extension list: jupyter-book's defaults without sphinx_thebe (no live code:
     # it injects a script pointing at a CDN, twice, on every page), plus the book's own.
@@ -38,10 +39,12 @@ sphinx:
     # sphinx-mathjax-offline serves MathJax 3.2.2 from _static/mathjax (mathjax_path below).
     # meshcat_viewer serves the meshcat viewer script at _static/meshcat/ so that the 3-D scenes
     # of viz.show_in_book() render offline and reference it instead of inlining 0.8 MB each.
+    # book_downloads links each notebook page to its executed copy (with its figures) and
+    # writes the source archive that {source-archive} links to.
     extensions: [sphinx_togglebutton, sphinx_copybutton, myst_nb, jupyter_book, sphinx_comments,
                  sphinx_external_toc, sphinx.ext.intersphinx, sphinx.ext.autodoc, sphinx_design,
                  sphinx_book_theme, sphinxcontrib.bibtex, thesis_bibliography, thesis_numbers,
-                 sphinx-mathjax-offline, meshcat_viewer]
+                 sphinx-mathjax-offline, meshcat_viewer, book_downloads]
     mathjax_path: mathjax/tex-mml-chtml.js
     # pydata-sphinx-theme reads the colour mode from here; empty, a fresh browser logs
     # "Got invalid theme mode".  Light: the figures have white backgrounds.
