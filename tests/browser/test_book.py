@@ -21,13 +21,16 @@ Run after ``make book`` (``make test`` does both): ``pytest tests/browser``.
 from __future__ import annotations
 
 import functools
+import io
 import re
 import subprocess
 import sys
+import tarfile
 import time
 from collections.abc import Iterator
 from pathlib import Path
-from urllib.parse import unquote, urlsplit
+from urllib.parse import unquote, urljoin, urlsplit
+from urllib.request import urlopen
 
 import nbformat
 import pytest
@@ -393,3 +396,61 @@ def test_requests_leaving_localhost_are_refused_and_reported(origin: str,
     assert sorted(failed) == ["http://93.184.215.14/b.png", "http://example.com/a.png"]
     assert sorted(p for p in problems if p.startswith("external")) == [
         "external request http://93.184.215.14/b.png", "external request http://example.com/a.png"]
+
+
+def _download_links(docname: str, css_class: str) -> list[str]:
+    """The hrefs of the links of ``css_class`` on a built page."""
+    text = (HTML / f"{docname}.html").read_text(encoding="utf-8")
+    return re.findall(rf'<a class="[^"]*\b{css_class}\b[^"]*" href="([^"]+)"', text)
+
+
+def _fetch(origin: str, docname: str, href: str) -> bytes:
+    """A link of a page, fetched from the book's server as a reader's browser would."""
+    url = urljoin(f"{origin}/{docname}.html", href)
+    with urlopen(url, timeout=60) as reply:
+        return bytes(reply.read())
+
+
+@pytest.mark.parametrize("docname", [d for d in PAGES if expected_outputs(d) is not None])
+def test_each_notebook_page_offers_the_notebook_with_its_results(docname: str,
+                                                                  origin: str) -> None:
+    """The link under the title resolves to the executed notebook: the same cells as the
+    committed one, and an image in the outputs of every cell that draws a figure (the
+    committed notebook keeps none)."""
+    links = _download_links(docname, "mbot-executed-download")
+    assert len(links) == 1, f"{docname}: {len(links)} links to the executed notebook"
+    executed = nbformat.reads(_fetch(origin, docname, links[0]).decode("utf-8"), as_version=4)
+    source = _source(docname)
+    assert source is not None
+    committed = nbformat.read(source, as_version=4)
+    assert [c.source for c in executed.cells] == [c.source for c in committed.cells]
+    missing = [i for i, cell in enumerate(executed.cells, start=1)
+               if cell.cell_type == "code" and "plt.show()" in cell.source
+               and not any("image/png" in o.get("data", {}) for o in cell.outputs)]
+    assert not missing, f"{docname}: code cells {missing} draw a figure but have no image"
+
+
+@pytest.mark.parametrize("docname", ["book/intro", "book/howto"])
+def test_the_source_archive_is_linked_and_holds_the_sources(docname: str, origin: str) -> None:
+    """The archive resolves, is one directory named as the link says, holds what rebuilds the
+    book, and, built from a git commit, exactly the commit's files."""
+    text = (HTML / f"{docname}.html").read_text(encoding="utf-8")
+    (href,) = set(_download_links(docname, "mbot-source-archive"))
+    name = Path(unquote(href)).name.removesuffix(".tar.gz")
+    holds = re.search(r'mbot-source-archive[^>]*>.*?</a>\s*\(([^)]*)\)', text, re.DOTALL)
+    assert holds is not None, f"{docname}: the link does not say what the archive holds"
+    archive = tarfile.open(fileobj=io.BytesIO(_fetch(origin, docname, href)), mode="r:gz")
+    files = {m.name.removeprefix(f"{name}/") for m in archive.getmembers() if m.isfile()}
+    assert all(m.name.startswith(f"{name}/") for m in archive.getmembers())
+    assert {"Makefile", "requirements.txt", "pyproject.toml", "_toc.yml", "book/intro.md",
+            "notebooks/ch02_kinematics.ipynb", "data/claims/ch02-kinematics.yaml"} <= files
+    assert not [f for f in files if f.startswith((".venv/", "_build/", ".git/"))]
+    match = re.fullmatch(r"mbot-book-([0-9a-f]{12})(-modified)?", name)
+    if match is not None:
+        assert holds[1].startswith(f"commit {match[1]}"), holds[1]
+        tracked = subprocess.run(["git", "-C", str(ROOT), "ls-tree", "-r", "--name-only",
+                                  match[1]], capture_output=True, text=True)
+        if tracked.returncode == 0 and not match[2]:
+            assert files == set(tracked.stdout.split()), "the archive is not the commit's files"
+    else:
+        assert name == "mbot-book-source" and "not a git checkout" in holds[1], name

@@ -1,0 +1,73 @@
+"""The source archive the book links to (book/_ext/book_downloads.py): a git checkout gives the
+commit's files, named after it, its uncommitted changes included and named; a directory that
+is not a checkout gives its files without the build, the venv and caches."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import tarfile
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "book" / "_ext"))
+
+from book_downloads import write_source_archive  # noqa: E402
+
+
+def _files(archive: Path) -> dict[str, bytes]:
+    with tarfile.open(archive, "r:gz") as tar:
+        out = {}
+        for member in tar.getmembers():
+            handle = tar.extractfile(member)
+            if handle is not None:
+                out[member.name] = handle.read()
+        return out
+
+
+@pytest.fixture
+def tree(tmp_path: Path) -> Path:
+    root = tmp_path / "book"
+    for name, text in {"Makefile": "all:\n", "data/a.yaml": "a: 1\n",
+                       "_build/html/index.html": "built", ".venv/bin/python": "",
+                       "mbotlib/__pycache__/x.pyc": "", "notes.txt": "draft\n"}.items():
+        (root / name).parent.mkdir(parents=True, exist_ok=True)
+        (root / name).write_text(text)
+    return root
+
+
+def _git(root: Path, *args: str) -> str:
+    return subprocess.run(["git", "-C", str(root), "-c", "user.name=t", "-c", "user.email=t@t",
+                           *args], check=True, capture_output=True, text=True).stdout.strip()
+
+
+def test_a_directory_that_is_not_a_checkout_gives_its_files(tree: Path, tmp_path: Path) -> None:
+    name, holds = write_source_archive(tree, tmp_path / "out")
+    assert (name, holds) == ("mbot-book-source.tar.gz",
+                             "the files this book was built from, not a git checkout")
+    assert _files(tmp_path / "out" / name) == {"mbot-book-source/Makefile": b"all:\n",
+                                               "mbot-book-source/data/a.yaml": b"a: 1\n",
+                                               "mbot-book-source/notes.txt": b"draft\n"}
+
+
+def test_a_checkout_gives_the_commit_and_names_uncommitted_changes(tree: Path,
+                                                                    tmp_path: Path) -> None:
+    (tree / ".gitignore").write_text("_build/\n.venv/\n__pycache__/\n")
+    _git(tree, "init", "-q")
+    _git(tree, "add", "Makefile", "data/a.yaml", ".gitignore")
+    _git(tree, "commit", "-q", "-m", "first")
+    commit = _git(tree, "rev-parse", "--short=12", "HEAD")
+    out = tmp_path / "out"
+    name, holds = write_source_archive(tree, out)
+    assert (name, holds) == (f"mbot-book-{commit}.tar.gz", f"commit {commit}")
+    prefix = f"mbot-book-{commit}/"
+    assert set(_files(out / name)) == {prefix + n for n in ("Makefile", "data/a.yaml",
+                                                            ".gitignore")}
+    (tree / "data/a.yaml").write_text("a: 2\n")  # an uncommitted change to a tracked file
+    name, holds = write_source_archive(tree, out)
+    assert (name, holds) == (f"mbot-book-{commit}-modified.tar.gz",
+                             f"commit {commit} with uncommitted changes")
+    assert _files(out / name)[f"mbot-book-{commit}-modified/data/a.yaml"] == b"a: 2\n"
+    assert [p.name for p in out.iterdir()] == [name], "the previous archive is replaced"
+    assert _git(tree, "status", "--porcelain") == "M data/a.yaml\n?? notes.txt".strip()
