@@ -1,9 +1,9 @@
 """Sphinx extension: what a reader can download from the book.
 
 * **Each notebook with its results.**  The committed ``.ipynb`` keeps only the outputs that
-  nbval compares; the book build executes every notebook (``_build/jupyter_execute``, written
-  by myst-nb from the execution cache).  Each notebook page gets a link, under its title, to
-  that executed copy, figures included, served at ``_executed/<docname>.ipynb``.
+  nbval compares; the book build executes every notebook into the execution cache.  Each
+  notebook page gets a link, under its title, to the notebook with the outputs of that
+  execution, figures included, served at ``_executed/<docname>.ipynb``.
 * **The source.**  ``{source-archive}`text``` links to a ``.tar.gz`` of the sources the book
   was built from, written into the HTML output at ``_source/`` when the build starts, and
   names what it holds.  In a git checkout it is ``git archive`` of the commit (``mbot-book-
@@ -16,13 +16,14 @@ from __future__ import annotations
 
 import os
 import posixpath
-import shutil
 import subprocess
 import tarfile
 from pathlib import Path
 from typing import Any
 
+import nbformat
 from docutils import nodes
+from jupyter_cache import get_cache
 from sphinx.application import Sphinx
 from sphinx.errors import ExtensionError
 from sphinx.util.docutils import SphinxRole
@@ -83,6 +84,18 @@ def write_source_archive(root: Path, out: Path) -> tuple[str, str]:
     return f"{name}.tar.gz", f"commit {commit}" + (" with uncommitted changes" if changes else "")
 
 
+def executed_notebook(app: Sphinx, docname: str) -> nbformat.NotebookNode:
+    """The notebook ``docname`` with the outputs of its execution for this build, from the
+    execution cache (myst-nb's ``jupyter_execute`` copy keeps the committed outputs)."""
+    source = Path(app.env.doc2path(docname))
+    try:
+        # myst-nb keeps its configuration, with the absolute cache path, on the environment.
+        cache = get_cache(app.env.mystnb_config.execution_cache_path)  # type: ignore[attr-defined]
+        return cache.merge_match_into_notebook(nbformat.read(source, as_version=4))[1]
+    except KeyError:
+        raise ExtensionError(f"{source}: no execution in the cache to offer") from None
+
+
 class SourceArchiveRole(SphinxRole):
     """``{source-archive}`text``` : a link to the source archive (filled in when resolved)."""
 
@@ -129,12 +142,9 @@ def _resolve(app: Sphinx, doctree: nodes.document, docname: str) -> None:
             node.parent.insert(node.parent.index(node) + 1,
                                nodes.Text(f" ({holds}; .tar.gz, {size:.1f} MB)"))
         else:
-            executed = out.parent / "jupyter_execute" / f"{target}.ipynb"
-            if not executed.is_file():
-                raise ExtensionError(f"{executed} is missing: {target} was not executed")
             path = f"{EXECUTED}/{target}.ipynb"
             (out / path).parent.mkdir(parents=True, exist_ok=True)
-            shutil.copyfile(executed, out / path)
+            nbformat.write(executed_notebook(app, target), out / path)
         node["refuri"] = posixpath.relpath(path, here)
 
 

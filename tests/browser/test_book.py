@@ -441,7 +441,9 @@ def test_the_source_archive_is_linked_and_holds_the_sources(docname: str, origin
     assert holds is not None, f"{docname}: the link does not say what the archive holds"
     archive = tarfile.open(fileobj=io.BytesIO(_fetch(origin, docname, href)), mode="r:gz")
     files = {m.name.removeprefix(f"{name}/") for m in archive.getmembers() if m.isfile()}
-    assert all(m.name.startswith(f"{name}/") for m in archive.getmembers())
+    outside = [m.name for m in archive.getmembers()
+               if m.name != name and not m.name.startswith(f"{name}/")]
+    assert not outside, f"the archive is not one directory {name}: {outside[:5]}"
     assert {"Makefile", "requirements.txt", "pyproject.toml", "_toc.yml", "book/intro.md",
             "notebooks/ch02_kinematics.ipynb", "data/claims/ch02-kinematics.yaml"} <= files
     assert not [f for f in files if f.startswith((".venv/", "_build/", ".git/"))]
