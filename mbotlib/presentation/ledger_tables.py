@@ -4,6 +4,7 @@ of counts."""
 
 from __future__ import annotations
 
+import re
 from typing import Any
 
 from ..claims import (
@@ -31,13 +32,30 @@ TABLE_COLUMNS = ("id", "source", "claim", "quantity", "thesis", "ours", "status"
                  "note", "cause")
 
 
+_SUPERSCRIPTS = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+#: The ledger's ASCII unit notation and the symbols the book typesets instead.
+_UNIT_SYMBOLS = ((re.compile(r"\*"), "·"), (re.compile(r"\bohm\b"), "Ω"),
+                 (re.compile(r"\buH\b"), "µH"), (re.compile(r"\bus\b"), "µs"),
+                 (re.compile(r"\^(-?\d+)"), lambda m: m[1].translate(_SUPERSCRIPTS)))
+
+
+def unit_text(unit: str) -> str:
+    """A ledger unit as the book shows it after a value: ``" g·mm²"`` for ``g*mm^2``,
+    ``" rad/(V·s)"`` for ``rad/(V*s)``, and nothing for a dimensionless ``-``."""
+    if unit in ("-", ""):
+        return ""
+    for pattern, symbol in _UNIT_SYMBOLS:
+        unit = pattern.sub(symbol, unit)
+    return f" {unit}"
+
+
 def _value(claim: Claim, value: Any) -> str:
     if value is None:
         return "—"
     if claim.kind == "expression":
         return "`" + str(value).replace("`", "'") + "`"
     shown = brief(value) if value is claim.thesis else claim.shown(value)
-    return shown + ("" if claim.unit in ("-", "") else f" {claim.unit}")
+    return shown + unit_text(claim.unit)
 
 
 def _folded(note: str) -> str:
@@ -113,7 +131,7 @@ def results_table(results: dict[str, Result] | None = None) -> str:
     results = load_results() if results is None else results
     rows = []
     for r in results.values():
-        unit = "" if r.unit in ("-", "") else f" {r.unit}"
+        unit = unit_text(r.unit)
         bound = "≤ " if r.kind == "upper-bound" else ""
         status = f"{RESULT_MARKS[r.result_status]} {r.result_status}"
         rows.append((f"`{r.id}`", r.quantity, f"{bound}{brief(r.thesis)}{unit}",
