@@ -2,20 +2,32 @@
 
 Every figure has units on every axis; its thesis number is in its caption (the notebook
 cell's ``mystnb.figure`` metadata), not in the image.
+
+Figures are drawn for the book's text column: at most :data:`COLUMN_WIDTH` inches wide at
+:data:`FIGURE_DPI`, so that the book shows them at their natural size, with no text smaller
+than :data:`MIN_FONT_PT` (11 CSS pixels).  In a notebook, :func:`setup_notebook` makes the
+inline backend send each figure as :func:`figure_png`: a PNG of :data:`HIDPI` times the
+pixels, for high-DPI screens, shown at the figure's size, that records its smallest text.
 """
 
 from __future__ import annotations
 
 import math
+import re
+from base64 import b64encode
 from collections.abc import Iterable
 from fractions import Fraction
+from io import BytesIO
 
 import control as ct
 import matplotlib as mpl
 import matplotlib.pyplot as plt
 import numpy as np
+from IPython import get_ipython
 from IPython.display import Markdown
 from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+from matplotlib.text import Text
 
 from ..control import LoopRequirements
 from ..data import load_equations, load_table
@@ -26,22 +38,106 @@ COLORS = {"thesis": "#1f77b4", "ours": "#d62728", "measured": "#2ca02c", "simula
           "limit": "#7f7f7f"}
 
 
+#: The widest figure, in inches at FIGURE_DPI: 650 CSS pixels, within the book's text column
+#: (672 px in a 1280 px wide window), so that no figure is shrunk to fit.
+COLUMN_WIDTH = 6.5
+FIGURE_DPI = 100
+#: The book's images have this many times the pixels they are shown with (high-DPI screens).
+HIDPI = 2
+#: The smallest font of any text in a figure: 8 pt at FIGURE_DPI is 11.1 CSS pixels.
+MIN_FONT_PT = 8.0
+#: The PNG text chunks in which figure_png records the smallest text, in image pixels, and
+#: the axes that show tick labels without a unit in their label (``"[...]"``).
+SMALLEST_TEXT_KEY = "mbot:smallest-text-px"
+UNITLESS_AXES_KEY = "mbot:axes-without-units"
+
+
+def column_figsize(height: float) -> tuple[float, float]:
+    """The size of a figure as wide as the book's column, ``height`` inches tall."""
+    return (COLUMN_WIDTH, height)
+
+
 def setup_notebook() -> None:
-    """Deterministic printing and a consistent figure style for the book's notebooks."""
+    """Deterministic printing and a consistent figure style for the book's notebooks; in
+    IPython, figures are displayed as :func:`figure_png`."""
     np.set_printoptions(precision=6, suppress=True, linewidth=100)
     mpl.rcParams.update({
-        "figure.figsize": (7.0, 4.2),
-        "figure.dpi": 100,
-        "savefig.dpi": 150,
+        "figure.figsize": column_figsize(3.8),
+        "figure.dpi": FIGURE_DPI,
+        "savefig.dpi": HIDPI * FIGURE_DPI,
         "figure.constrained_layout.use": True,
+        "font.size": 10,
         "axes.grid": True,
         "grid.alpha": 0.3,
-        "axes.titlesize": 11,
+        "axes.titlesize": 10,
         "axes.labelsize": 10,
+        "xtick.labelsize": 9,
+        "ytick.labelsize": 9,
         "legend.fontsize": 9,
+        "legend.title_fontsize": 9,
         "legend.frameon": False,
         "svg.hashsalt": "mbot-book",
     })
+    # python-control's plots take their own font sizes (its legends are "x-small", 6.9 pt)
+    ct.rcParams.update({"axes.labelsize": 10, "axes.titlesize": 10, "figure.titlesize": 10,
+                        "legend.fontsize": 9, "xtick.labelsize": 9, "ytick.labelsize": 9})
+    shell = get_ipython()
+    if shell is not None:
+        # The inline backend installs its own formatter when it is loaded, which is at the
+        # first figure: load it now, so that the book's formatter replaces it.
+        plt.switch_backend(mpl.get_backend())
+        formatters = shell.display_formatter.formatters
+        for mime in ("image/svg+xml", "image/jpeg", "application/pdf"):
+            formatters[mime].pop(Figure, None)
+        formatters["image/png"].for_type(Figure, figure_png)
+
+
+def smallest_font_pt(fig: Figure) -> float:
+    """The font size of the smallest visible, non-empty text of ``fig``, in points."""
+    sizes = [text.get_fontsize() for text in fig.findobj(Text)
+             if text.get_visible() and text.get_text().strip()]
+    return float(min(sizes, default=math.inf))
+
+
+def axes_without_units(fig: Figure) -> list[str]:
+    """Each axis of ``fig`` that shows tick labels but no unit in its label, as
+    ``"axes 1 x: 'time'"``; call it on a drawn figure."""
+    out = []
+    for number, ax in enumerate(fig.axes, start=1):
+        if not (ax.get_visible() and ax.axison):
+            continue
+        for name in ("x", "y", "z"):
+            axis = getattr(ax, f"{name}axis", None)
+            if axis is None or not axis.get_visible():
+                continue
+            shown = [t for t in axis.get_ticklabels() if t.get_visible() and t.get_text()]
+            label = axis.get_label_text()
+            if shown and not re.search(r"\[[^\]]+\]", label):
+                out.append(f"axes {number} {name}: {label!r}")
+    return out
+
+
+def figure_png(fig: Figure) -> tuple[str, dict[str, int]] | None:
+    """``fig`` as the book shows it: a PNG (base64) of HIDPI x FIGURE_DPI, cropped to what is
+    drawn, with its display ``width`` (CSS pixels) as its metadata, that records its smallest
+    text, in image pixels, and its axes without units under SMALLEST_TEXT_KEY and
+    UNITLESS_AXES_KEY (the browser test checks both as shown).  ``None`` for a figure with
+    nothing drawn, as IPython's own."""
+    if not fig.axes and not fig.lines:
+        return None
+    dpi = HIDPI * fig.dpi
+    smallest = smallest_font_pt(fig) * dpi / 72
+    fig.canvas.draw()  # the tick labels
+    unitless = "; ".join(axes_without_units(fig))
+    buffer = BytesIO()
+    fig.canvas.print_figure(buffer, format="png", dpi=dpi, bbox_inches="tight", pad_inches=0.05,
+                            facecolor=fig.get_facecolor(), edgecolor=fig.get_edgecolor(),
+                            metadata={SMALLEST_TEXT_KEY: f"{smallest:.2f}",
+                                      UNITLESS_AXES_KEY: unitless})
+    png = buffer.getvalue()
+    width = int.from_bytes(png[16:20], "big")  # the IHDR chunk
+    # no height: a narrow window scales the image down with its aspect ratio kept
+    return b64encode(png).decode("ascii"), {"width": width // HIDPI}
 
 
 def equation_label(number: int) -> str:
@@ -179,7 +275,9 @@ def surface_pair(x_deg: np.ndarray, y_deg: np.ndarray,
                  cmap: str = "viridis") -> None:
     """Two surfaces side by side over the same joint grid (the loading plots of Figs 2.3–2.5):
     ``surfaces`` maps each z-axis label (with its unit) to its values on ``(x_deg, y_deg)``."""
-    fig = plt.figure(figsize=(10, 4.2))
+    # constrained layout does not see a 3-D axis's labels: laid out by hand, inside the figure
+    fig = plt.figure(figsize=column_figsize(3.4), layout="none")
+    fig.subplots_adjust(left=0.0, right=0.92, bottom=0.04, top=1.0, wspace=0.25)
     for k, (label, values) in enumerate(surfaces.items()):
         ax = fig.add_subplot(1, len(surfaces), k + 1, projection="3d")
         ax.plot_surface(x_deg, y_deg, values, cmap=cmap, linewidth=0)
