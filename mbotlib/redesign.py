@@ -15,10 +15,14 @@ The plant of the design is what the firmware's loop really contains, which Chapt
 
 The design (:func:`design`): a PI velocity controller ``D_1(z) = K (z - z_0) / (z - 1)``
 whose zero cancels the drive's mechanical pole, after an estimate without the low-pass stage
-(its one-sample lag costs the phase the §4.1.1 overshoot needs); a proportional position
+(its one-sample lag costs the phase the §4.1 overshoot needs); a proportional position
 controller ``D_2 = K_p`` at 3.2 ms on the error in whole sensor counts.  The closed loops
-(:func:`velocity_closed_loop`, :func:`position_closed_loop`) give the figures of §4.1.1
-(Eq. (53)-(63)); :func:`margins` the gain, phase and delay margins of the open ones.
+(:func:`velocity_closed_loop`, :func:`position_closed_loop`) give the figures of §4.1
+(Eq. (53)-(63)); :func:`margins` the gain, phase and delay margins of the open ones.  A friction
+feed-forward ``V_f sign(ω_ref)`` (:func:`breakaway_voltage`, Appendix A.7) takes the wait for
+the break-away voltage out of small steps; :func:`overshoot_and_settling` reads §4.1's step
+requirements on the quantized plant, :func:`simulated_step` runs the loop with friction in
+:func:`mbotlib.simulation.simulate_cascade`.
 
 :func:`fixed_point` maps a design to the firmware's integer constants (the Q formats of
 ``firmware/mbot/src/core/coefficients.h``); :func:`firmware_header` is the text of
@@ -34,7 +38,7 @@ from pathlib import Path
 
 import control as ct
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 from scipy.linalg import expm
 
 from . import control
@@ -114,6 +118,7 @@ class Design:
     position_gain: float   # K_p [1/s]
     filter: control.VelocityFilter
     error_in_counts: bool = False  # the position error rounded to whole sensor counts
+    friction_voltage: float = 0.0  # V_f [V]: the feed-forward V_f sign(ω_ref) (PI loop only)
 
     def cascade(self) -> control.Cascade:
         inner, outer = sample_periods()
@@ -135,21 +140,28 @@ def drive_for(load_inertia: float, params: DriveParameters | None = None) -> Dri
     return Drive(identified_parameters() if params is None else params, load_inertia)
 
 
+def scaled_drive(inertia: float, friction: float = 1.0, k_m: float = 1.0) -> Drive:
+    """The drive with load ``inertia`` [kg m²], its friction (dry, stiction, viscous, together)
+    and ``k_m`` of Table 5.1 scaled by the factors given."""
+    p = identified_parameters()
+    p = replace(p, k_m=p.k_m * k_m, B_M=p.B_M * friction, B_T=p.B_T * friction,
+                tau_M_dry=p.tau_M_dry * friction, tau_T_dry=p.tau_T_dry * friction,
+                tau_M_stic=p.tau_M_stic * friction, tau_D_stic=p.tau_D_stic * friction)
+    return Drive(p, inertia)
+
+
 def random_drive(joint: int, rng: np.random.Generator, spread: float = 0.0) -> Drive:
     """A drive for ``joint`` as the robustness checks draw it: the inertia uniform over the
-    joint's first-octant range (:func:`joint_inertia_range`); with ``spread``, the friction
-    (dry, stiction, viscous, together) and ``k_m`` of Table 5.1 each scaled by a factor uniform
-    in ``[1 - spread, 1 + spread]``."""
+    joint's first-octant range (:func:`joint_inertia_range`); with ``spread``, the friction and
+    ``k_m`` (:func:`scaled_drive`) each scaled by a factor uniform in
+    ``[1 - spread, 1 + spread]``."""
     if not 0 <= spread < 1:
         raise ValueError(f"spread must be in [0, 1), got {spread!r}")
-    p = identified_parameters()
     inertia = rng.uniform(*joint_inertia_range(joint))
-    if spread:
-        friction, k_m = rng.uniform(1 - spread, 1 + spread, size=2)
-        p = replace(p, k_m=p.k_m * k_m, B_M=p.B_M * friction, B_T=p.B_T * friction,
-                    tau_M_dry=p.tau_M_dry * friction, tau_T_dry=p.tau_T_dry * friction,
-                    tau_M_stic=p.tau_M_stic * friction, tau_D_stic=p.tau_D_stic * friction)
-    return Drive(p, inertia)
+    if not spread:
+        return drive_for(inertia)
+    friction, k_m = rng.uniform(1 - spread, 1 + spread, size=2)
+    return scaled_drive(inertia, friction, k_m)
 
 
 def velocity_open_loop(design: Design, drive: Drive, delay: float = COMPUTE_DELAY
@@ -228,16 +240,81 @@ def count_kick(design: Design) -> float:
     return design.gain * count / period * design.filter.low_pass / design.filter.average
 
 
+def breakaway_voltage(params: DriveParameters | None = None) -> float:
+    """The armature voltage at which the resting drive starts to turn,
+    ``(τ_M,dry + τ_D,stic) R_a / k_m`` [V]: the 95 mA of Appendix A.7 through ``R_a``."""
+    p = identified_parameters() if params is None else params
+    return p.breakaway_torque * p.R_a / p.k_m
+
+
 def design(position_gain: float = 100.0, gain: float = 11.0, average: int = 2) -> Design:
     """The redesigned cascade: ``D_1`` a PI controller whose zero is the mechanical pole of the
     drive at its mean joint-2 inertia (``z_0 = exp(-T_sv / τ_m)``), gain ``K``; the estimate the
     mean of the last ``average`` first differences, no low-pass; ``D_2 = K_p`` on the error in
-    whole counts.  The defaults are the values the Chapter 8 notebook shows meet §4.1.1 over
-    every joint's inertia range."""
+    whole counts; and the friction feed-forward ``V_f sign(ω_ref)`` with ``V_f`` the break-away
+    voltage (:func:`breakaway_voltage`) less ``K K_p q`` (``q`` one count): a joint stuck one
+    count off its target breaks away at once, instead of waiting for the integrator, and on
+    arrival the command drops by ``V_f``, so that the drive's friction stops it.  The defaults
+    are the values the Chapter 8 notebook shows meet §4.1 over every joint's inertia range."""
     inner, _ = sample_periods()
     tau = drive_for(mean_joint_inertia(2)).without_inductance().tau_m()
+    count = 2 * math.pi / 2**SENSOR_BITS
     return Design("redesign", gain, math.exp(-inner / tau), 1.0, position_gain,
-                  control.VelocityFilter(1.0, average), error_in_counts=True)
+                  control.VelocityFilter(1.0, average), error_in_counts=True,
+                  friction_voltage=breakaway_voltage() - gain * position_gain * count)
+
+
+# --- §4.1's step requirements on the quantized plant -------------------------------------
+
+#: Eq. (58), (63): the settling time ``t_s`` is the decay into 1 % of the step.
+SETTLING_FRACTION = 0.01
+#: ``ζ = 1`` (Eq. (62)), "no overshoot", as far as the 14-bit sensor resolves [counts]: the loop
+#: rests on the count nearest the target, which may itself lie up to one count past it.
+OVERSHOOT_LIMIT = 1.0
+
+
+def settling_band(step: ArrayLike) -> Array:
+    """The settling band of a step of ``step`` counts [counts]: :data:`SETTLING_FRACTION` of it,
+    or one sensor count where that is less (no band is narrower than the sensor resolves)."""
+    return np.maximum(SETTLING_FRACTION * np.abs(np.asarray(step, dtype=float)), 1.0)
+
+
+def overshoot_and_settling(time: ArrayLike, error: ArrayLike, step: ArrayLike,
+                           start: float = 0.0) -> tuple[Array, Array]:
+    """Per column of ``error`` (angle minus target [counts], at ``time`` [s]) after a step of
+    ``step`` counts: the overshoot past the target [counts] (0 if it never passes it), and the
+    settling time [s] into :func:`settling_band` counted from ``start`` (the step, or the end of
+    the profile that shaped it): 0 if the joint is inside then, nan if outside at the end."""
+    t = np.asarray(time, dtype=float)
+    e = np.asarray(error, dtype=float).reshape(t.size, -1)
+    s = np.broadcast_to(np.asarray(step, dtype=float), e.shape[1:])
+    overshoot = np.maximum(0.0, (e * np.sign(s)).max(axis=0))
+    after = t >= start
+    outside = np.abs(e[after]) > settling_band(s)
+    settling = np.array([np.nan if outside[-1, j] else
+                         t[after][np.nonzero(outside[:, j])[0][-1] + 1] - start
+                         if outside[:, j].any() else 0.0 for j in range(e.shape[1])])
+    return overshoot, settling
+
+
+def simulated_step(design: Design, drive: Drive, counts: int, start: float = 0.0,
+                   duration: float = 0.3) -> tuple[Array, Array]:
+    """A step of ``counts`` sensor counts from rest at ``start`` counts, the redesign's loop in
+    :func:`mbotlib.simulation.simulate_cascade`: the drive with its friction and stiction, the
+    14-bit angle, the estimate, the error in counts, the 5 V supply with anti-windup, the
+    200 µs delay and the friction feed-forward.  -> (time [s], angle minus target [counts])."""
+    from . import simulation
+
+    count = 2 * math.pi / 2**SENSOR_BITS
+    sensor = simulation.Sensor(count, design.filter, error_in_counts=design.error_in_counts)
+    actuator = simulation.Actuator(_supply(), delay=COMPUTE_DELAY,
+                                   friction_voltage=design.friction_voltage)
+    target = (start + counts) * count
+    t = np.array([0.0, duration])
+    response = simulation.simulate_cascade(drive, design.cascade(), t, np.full(2, target),
+                                           sensor=sensor, actuator=actuator, friction=True,
+                                           theta0=start * count)
+    return response.time, (response.theta - target) / count
 
 
 # --- fixed point ------------------------------------------------------------------------
@@ -253,6 +330,7 @@ class FixedPoint:
     outer_gain_q16: int           # K_p T_sv 8 in Q16
     low_pass_shift: int           # the estimate's y += (x - y) / 2^shift
     average_shift: int            # the mean of 2^shift samples
+    friction_q11: int = 0         # V_f in Q11 DAC codes
 
     def realized(self) -> tuple[float, float, float, float]:
         """``(K, z_0, p_0, K_p)`` that the integers stand for."""
@@ -291,9 +369,12 @@ def fixed_point(design: Design) -> FixedPoint:
     values = FixedPoint(
         round(gain_q3 * 2**delta_shift), delta_shift,
         round((1 - design.zero) * 65536), round((1 - design.pole) * 2**23),
-        round(design.position_gain * inner * 8 * 65536), low_pass_shift, average_shift)
+        round(design.position_gain * inner * 8 * 65536), low_pass_shift, average_shift,
+        round(design.friction_voltage * DAC_MID_SCALE / _supply() * 2048))
     if not (0 < values.inner_gain_fixed < 2**16 and 0 <= values.zero_complement_q16 < 2**16
-            and 0 <= values.pole_complement_q23 < 2**16 and 0 < values.outer_gain_q16 < 2**16):
+            and 0 <= values.pole_complement_q23 < 2**16 and 0 < values.outer_gain_q16 < 2**16
+            and 0 <= values.friction_q11 < (DAC_MID_SCALE * 2048 - 128) // 4
+            and (values.friction_q11 == 0 or values.pole_complement_q23 == 0)):
         raise ValueError(f"the design {design.name} does not fit the firmware's formats: {values}")
     drive_limit = DAC_MID_SCALE * 2048 - 128  # Q11 codes (coefficients.h)
     if values.inner_gain_fixed * (32767 if delta_shift else 16383) < 2 * drive_limit:
@@ -323,7 +404,8 @@ def firmware_header(designs: tuple[Design, Design] | None = None) -> str:
                   f"#define MBOT_OUTER_GAIN_Q16 {fp.outer_gain_q16}",
                   f"#define MBOT_VELOCITY_LOW_PASS_SHIFT {fp.low_pass_shift}",
                   f"#define MBOT_VELOCITY_AVERAGE_SHIFT {fp.average_shift}",
-                  f"#define MBOT_POSITION_ERROR_IN_COUNTS {int(d.error_in_counts)}"]
+                  f"#define MBOT_POSITION_ERROR_IN_COUNTS {int(d.error_in_counts)}",
+                  f"#define MBOT_FRICTION_COMPENSATION_Q11 {fp.friction_q11}"]
     lines += ["#endif", ""]
     return "\n".join(lines)
 
@@ -341,7 +423,8 @@ def read_firmware_header(path: Path) -> dict[str, FixedPoint]:
             int(values["INNER_GAIN_FIXED"]), int(values["INNER_DELTA_SHIFT"]),
             int(values["INNER_ZERO_COMPLEMENT_Q16"]),
             int(values["INNER_POLE_COMPLEMENT_Q23"]), int(values["OUTER_GAIN_Q16"]),
-            int(values["VELOCITY_LOW_PASS_SHIFT"]), int(values["VELOCITY_AVERAGE_SHIFT"]))
+            int(values["VELOCITY_LOW_PASS_SHIFT"]), int(values["VELOCITY_AVERAGE_SHIFT"]),
+            int(values["FRICTION_COMPENSATION_Q11"]))
     if set(out) != {"thesis", "redesign"}:
         raise ValueError(f"{path}: expected the thesis and redesign blocks, got {sorted(out)}")
     return out

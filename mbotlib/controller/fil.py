@@ -223,9 +223,12 @@ class FilResponse:
     codes: NDArray[np.int64]   # the DAC code the tick wrote for it
 
 
-def fil_response(trace: Trace, joint: int = 1) -> FilResponse:
+def fil_response(trace: Trace, joint: int = 1, model_timing: bool = True) -> FilResponse:
     """Cut the joint's run out of a harness trace: time 0 is the sampling instant of the joint's
-    first outer-loop tick after the stream started (probe PC1)."""
+    first outer-loop tick after the stream started (probe PC1).  ``model_timing`` checks that
+    each sensor frame is read within the plant step of its sampling instant, as
+    :func:`firmware_loop` models it (whether it is depends on the phase of the ticks against the
+    harness's 10 µs plant grid, which the boot code's length sets)."""
     j = joint - 1
     rises = trace.stream[trace.stream[:, 1] == 1, 0]
     if rises.size == 0:
@@ -243,7 +246,7 @@ def fil_response(trace: Trace, joint: int = 1) -> FilResponse:
     frames = trace.sensor[(trace.sensor[:, 1] == j) & (trace.sensor[:, 0] >= ticks[0])]
     dacs = trace.dac[(trace.dac[:, 1] == j) & (trace.dac[:, 0] >= ticks[0])]
     n = min(frames.shape[0], dacs.shape[0], ticks.size)
-    if np.any(grid(frames[:n, 0]) != grid(ticks[:n])):
+    if model_timing and np.any(grid(frames[:n, 0]) != grid(ticks[:n])):
         raise ValueError(f"joint {joint}'s sensor is read a plant step after the sampling instant")
     delay = float(np.median(grid(dacs[:n, 0]) - grid(frames[:n, 0]))) * PLANT_STEP
     held = trace.sensor[(trace.sensor[:, 1] == j) & (trace.sensor[:, 0] < start)]
@@ -314,16 +317,24 @@ class StepSettling:
     """A ``G3`` step of all six joints on the firmware in the loop, from the plant's angles in the
     harness trace, per joint in sensor counts: the final error against the target, the
     peak-to-peak over the last ``window`` seconds (a limit cycle if above 2), and the overshoot
-    past the target; and the settling time [s] into the band of 2 % of the step or one count,
-    whichever is wider, from the start of the run (an upper bound: it includes the command's
-    transmission, under 3 ms)."""
+    and the settling time [s] of :func:`mbotlib.redesign.overshoot_and_settling`, from the end
+    of the planned profile (the firmware's stream probe falling)."""
 
     final_error: Array
     peak_to_peak: Array
     overshoot: Array
     settling_time: Array
+    profile_end: float     # when the planned profile ends, from the start of the run [s]
+    step: Array            # the commanded step [counts]
     time: Array            # the sampling instants [s]
     error: Array           # (n, 6) plant angle minus target [counts]
+
+
+def _profile_end(trace: Trace) -> float:
+    """The time the last streamed segment ends (probe PC1 falling) [s]; 0 if none ran."""
+    falls = trace.stream[trace.stream[:, 1] == 0, 0]
+    rises = trace.stream[trace.stream[:, 1] == 1, 0]
+    return float(falls[-1]) / clock_hz() if rises.size else 0.0
 
 
 def step_settling(start_deg: ArrayLike, target_deg: ArrayLike, duration: float = 4.0,
@@ -342,17 +353,51 @@ def step_settling(start_deg: ArrayLike, target_deg: ArrayLike, duration: float =
     assert run.trace is not None
     count = sensor_resolution()
     error = (run.trace.theta - np.radians(target)) / count
-    last = run.trace.tick_time >= run.trace.tick_time[-1] - window
-    direction = np.sign(target - start)
-    overshoot = np.maximum(0.0, (error * direction).max(axis=0))
-    band = np.maximum(0.02 * np.abs(np.radians(target - start)) / count, 1.0)
-    outside = np.abs(error) > band
     time = run.trace.tick_time
-    # nan where the joint is still outside the band at the end
-    settling = np.array([np.nan if outside[-1, j] else
-                         time[np.nonzero(outside[:, j])[0][-1] + 1] if outside[:, j].any()
-                         else time[0] for j in range(6)])
-    return StepSettling(error[-1], np.ptp(error[last], axis=0), overshoot, settling, time, error)
+    last = time >= time[-1] - window
+    step = np.radians(target - start) / count
+    end = _profile_end(run.trace)
+    overshoot, settling = redesign.overshoot_and_settling(time, error, step, end)
+    return StepSettling(error[-1], np.ptp(error[last], axis=0), overshoot, settling, end, step,
+                        time, error)
+
+
+def step_settlings(steps: Sequence[tuple[ArrayLike, ArrayLike, Sequence[Drive] | None, str]],
+                   duration: float = 4.0, workers: int = 2) -> list[StepSettling]:
+    """:func:`step_settling` of each ``(start_deg, target_deg, drives, controller)``, ``workers``
+    harness processes at a time (each run is a process of its own, deterministic)."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(workers) as pool:
+        return list(pool.map(lambda s: step_settling(s[0], s[1], duration, controller=s[3],
+                                                     drives=s[2]), steps))
+
+
+#: Simulated time for a :func:`random_step` of each kind [s]: the longest profiled move (90 deg at
+#: 3.5 rad/s and 15 rad/s^2: 0.68 s; small steps within 0.15 s), its settling, and the second of
+#: rest that the peak-to-peak is measured over.
+RANDOM_STEP_DURATION = {"pair": 1.8, "small": 1.3}
+
+
+def random_step(kind: str, rng: np.random.Generator
+                ) -> tuple[Array, Array, list[Drive]]:
+    """A start and a target pose [deg] (three decimals, as sent) and six drives, for
+    :func:`step_settling`: for ``"pair"`` both uniform over the first octant; for ``"small"``
+    the target 0.02 to 3 deg from the start, per joint, either way (within the octant); each
+    drive's inertia uniform over its joint's range (:func:`mbotlib.redesign.random_drive`)."""
+    from ..kinematics import mbot
+
+    kin = mbot()
+    lower, upper = np.degrees(kin.lower), np.degrees(kin.upper)
+    start = np.round(rng.uniform(lower, upper), 3)
+    if kind == "pair":
+        target = np.round(rng.uniform(lower, upper), 3)
+    elif kind == "small":
+        offset = rng.choice([-1.0, 1.0], 6) * np.power(10.0, rng.uniform(-1.7, 0.5, 6))
+        target = np.round(np.clip(start + offset, lower, upper), 3)
+    else:
+        raise ValueError(f"kind must be 'pair' or 'small', got {kind!r}")
+    return start, target, [redesign.random_drive(j, rng) for j in range(1, 7)]
 
 
 @dataclass(frozen=True)
@@ -386,7 +431,7 @@ def fig_6_8_tracking(controller: str = "redesign", duration: float = 1.0, points
     run = stream_script_run(t_knots, knots_deg, [start_deg, 0, 0, 0, 0, 0],
                             controller=controller)
     assert run.trace is not None
-    response = fil_response(run.trace, 1)
+    response = fil_response(run.trace, 1, model_timing=False)  # (the plant's angle only)
     reference = stream_reference(response.start_counts, knots_deg, t_knots)
     window = response.time <= reference.time[-1]
     t = response.time[window]
