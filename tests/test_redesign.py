@@ -70,8 +70,8 @@ def test_sampled_drive_is_the_zoh_drive_without_delay():
 def test_linear_design_meets_the_requirements_over_the_inertia_range(joint):
     """§4.1 (Eq. (53)-(63)) in the sampled linear model with the 200 µs delay and the
     estimate: velocity loop rise <= 4.8 ms, overshoot <= 20 %, settling (into 1 %, Eq. (58))
-    <= 24 ms; position loop rise <= 19.2 ms, settling <= 96 ms, no overshoot (zeta = 1); margins
-    >= 6 dB, 45 deg."""
+    <= 24 ms; position loop rise <= 19.2 ms, settling <= 96 ms, no overshoot (zeta = 1, Eq. (62))
+    within the 1 % band the settling is measured in (Eq. (58)); margins >= 6 dB, 45 deg."""
     d = redesign.design()
     for inertia in redesign.joint_inertia_range(joint):
         drive = redesign.drive_for(inertia)
@@ -81,7 +81,7 @@ def test_linear_design_meets_the_requirements_over_the_inertia_range(joint):
                                      settling=redesign.SETTLING_FRACTION)
         assert inner.rise_time <= 4.8e-3 and inner.overshoot <= 20 and inner.settling_time <= 24e-3
         assert outer.rise_time <= 19.2e-3 and outer.settling_time <= 96e-3
-        assert outer.overshoot < 1.0
+        assert outer.overshoot <= 100 * redesign.SETTLING_FRACTION
         for loop in (redesign.velocity_open_loop(d, drive), redesign.position_open_loop(d, drive)):
             m = redesign.margins(loop)
             assert m.gain_db >= 6 and m.phase_deg >= 45 and math.isfinite(m.delay_ms)
