@@ -16,7 +16,8 @@ DEBIAN_PACKAGES := gcc-avr avr-libc arduino-core-avr simavr libsimavr-dev \
 .PHONY: book test lint debs venv clean ledger notebooks bench firmware pdf
 
 # The notebooks run in parallel into the execution cache (cleared when mbotlib/, data/ or the
-# environment change), then the build reads it; its kernels draw figures inline, not Agg.
+# environment change), on the portable code paths of tools/portability.py, then the build reads
+# it; its kernels draw figures inline, not Agg.
 book: venv
 	$(PY) tools/execute_book.py
 	MPLBACKEND=module://matplotlib_inline.backend_inline $(VENV)/bin/jupyter-book build . -W --keep-going
@@ -30,9 +31,10 @@ pdf: venv
 	$(PY) tools/print_pdf.py _build/singlehtml _build/pdf/mbot-book.pdf
 
 # Every step of the CI, in order; each prints its name and time, and a failure names the step
-# and the command that reruns it (tools/step.sh).  The notebooks run under nbval twice: as
-# they are, then on numpy's baseline kernels and OpenBLAS's generic one (tools/portability.py):
-# the checked outputs must be the same on any x86-64 machine.
+# and the command that reruns it (tools/step.sh).  The notebooks run twice: under nbval as they
+# are, then for the book on numpy's baseline kernels and OpenBLAS's generic one, where nbval's
+# comparison checks those executions (tools/portability.py): the checked outputs must be the
+# same on any x86-64 machine.  The book step then builds from the execution cache.
 NBVAL := $(PY) -m pytest -n 2 --dist loadfile --nbval-lax --nbval-current-env -p no:randomly
 STEP := @tools/step.sh
 TEST_START := $(shell date +%s)
@@ -47,9 +49,9 @@ test:
 	$(STEP) 5/10 "unit tests" "$(PY) -m pytest -n 2 tests" $(PY) -m pytest -n 2 tests
 	$(STEP) 6/10 "benchmarks, quick" "$(PY) benchmarks/run.py --quick" $(PY) benchmarks/run.py --quick
 	$(STEP) 7/10 "notebooks under nbval" "$(NBVAL) notebooks" $(NBVAL) notebooks
-	$(STEP) 8/10 "portability: notebooks again, SIMD dispatch off, generic OpenBLAS kernel" \
+	$(STEP) 8/10 "portability: the book's execution, SIMD dispatch off, generic OpenBLAS, checked" \
 	    "$(PY) tools/portability.py" $(PY) tools/portability.py
-	$(STEP) 9/10 "book: execute the notebooks, build the HTML" "make book" \
+	$(STEP) 9/10 "book: build the HTML from the execution cache" "make book" \
 	    $(MAKE) --no-print-directory book
 	$(STEP) 10/10 "browser: every page in headless Chromium" "$(PY) -m pytest tests/browser" \
 	    $(PY) -m pytest tests/browser

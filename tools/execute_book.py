@@ -11,6 +11,11 @@ otherwise keep the pages of unchanged notebooks).  It then executes the notebook
 ``_toc.yml`` that have no cached execution in parallel, one process per core (jupyter-cache's
 ``local-parallel`` executor), in the environment the book build gives its kernels; the build
 then only reads the cache.
+
+The kernels run on the portable floating-point code paths of ``tools/portability.py`` (numpy's
+baseline kernels, OpenBLAS's generic one): the book shows what any x86-64 machine prints, and
+the portability check of ``make test`` compares these executions with the committed outputs
+instead of running every notebook once more.
 """
 
 from __future__ import annotations
@@ -22,6 +27,7 @@ import shutil
 import sys
 from pathlib import Path
 
+import portability
 import yaml
 from jupyter_cache import get_cache
 from jupyter_cache.executors import load_executor
@@ -32,12 +38,17 @@ BUILD = ROOT / "_build"
 #: What the notebooks' outputs depend on besides their own code.
 INPUTS = ("mbotlib", "data", "requirements.txt", "pyproject.toml")
 #: The kernels draw figures inline (the Makefile's MPLBACKEND=Agg would drop them).
-KERNEL_ENV = {"MPLBACKEND": "module://matplotlib_inline.backend_inline"}
+INLINE_FIGURES = {"MPLBACKEND": "module://matplotlib_inline.backend_inline"}
 
 
-def inputs_hash() -> str:
+def kernel_environment() -> dict[str, str]:
+    """What the kernels' environment changes: inline figures, the portable code paths."""
+    return {**INLINE_FIGURES, **portability.environment()}
+
+
+def inputs_hash(kernel_env: dict[str, str]) -> str:
     """SHA-256 over the path and content of every input file, and the kernels' environment."""
-    digest = hashlib.sha256(repr(sorted(KERNEL_ENV.items())).encode())
+    digest = hashlib.sha256(repr(sorted(kernel_env.items())).encode())
     for name in INPUTS:
         path = ROOT / name
         files = sorted(p for p in path.rglob("*") if p.is_file()) if path.is_dir() else [path]
@@ -71,7 +82,8 @@ def main() -> int:
     config = yaml.safe_load((ROOT / "_config.yml").read_text(encoding="utf-8"))["execute"]
     cache_dir = ROOT / config["cache"]
     stamp = cache_dir.with_name(cache_dir.name + ".inputs")
-    current = inputs_hash()
+    kernel_env = kernel_environment()
+    current = inputs_hash(kernel_env)
     if not stamp.is_file() or stamp.read_text().strip() != current:
         if cache_dir.exists() or (BUILD / ".doctrees").exists():
             print("execute_book: mbotlib/, data/ or the environment changed: clearing the "
@@ -85,7 +97,7 @@ def main() -> int:
     # (book/_ext/meshcat_viewer.py) sets the same variable in the Sphinx process.
     from mbotlib.presentation import static_scene
 
-    os.environ.update(KERNEL_ENV)
+    os.environ.update(kernel_env)
     os.environ[static_scene.BOOK_ENV] = static_scene.BOOK_VIEWER_JS
 
     cache = get_cache(cache_dir)

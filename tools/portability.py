@@ -1,15 +1,17 @@
 #!/usr/bin/env python3
-"""Re-run the notebooks under nbval on other floating-point code paths.
+"""Check the notebooks on other floating-point code paths than nbval's pass.
 
     tools/portability.py [extra pytest arguments]     # `make test` runs it after the nbval pass
 
 The checked outputs (cells tagged ``nbval-check-output``) must print the same on every x86-64
-machine. This runs them once more with numpy's SIMD dispatch off (``NPY_DISABLE_CPU_FEATURES``
+machine.  The book's kernels run with numpy's SIMD dispatch off (``NPY_DISABLE_CPU_FEATURES``
 set to every dispatchable feature numpy finds on this machine, so every ufunc runs its baseline
 kernel), OpenBLAS on its generic kernel (``OPENBLAS_CORETYPE=Prescott``) and another number of
-BLAS threads than the first pass (``OPENBLAS_NUM_THREADS``); nbval then compares against the same
-committed outputs.  Before the run, a child process under that environment confirms that numpy
-and OpenBLAS took it up.
+BLAS threads than the nbval pass (``OPENBLAS_NUM_THREADS``): :func:`environment`.  This first
+confirms, in a child process under that environment, that numpy and OpenBLAS take it up; then
+executes the book's notebooks (``tools/execute_book.py``, into the execution cache that
+``make book`` reads, unless it already holds them); then nbval compares the checked outputs of
+those executions with the committed ones, by its own rules (``tools/nbval_executed.py``).
 """
 
 from __future__ import annotations
@@ -20,6 +22,10 @@ import os
 import subprocess
 import sys
 from pathlib import Path
+
+import nbval_executed
+import pytest
+import yaml
 
 ROOT = Path(__file__).resolve().parent.parent
 OPENBLAS_CORETYPE = "Prescott"
@@ -63,7 +69,7 @@ def dispatchable_features() -> list[str]:
 
 
 def environment() -> dict[str, str]:
-    """The environment of the second pass."""
+    """The environment of the portable pass (the book's kernels run in it)."""
     default_threads = int(os.environ.get("OPENBLAS_NUM_THREADS", os.cpu_count() or 1))
     return {"NPY_DISABLE_CPU_FEATURES": " ".join(dispatchable_features()),
             "OPENBLAS_CORETYPE": OPENBLAS_CORETYPE,
@@ -84,9 +90,16 @@ def main(argv: list[str]) -> int:
     if str(probe["openblas_threads"]) != changes["OPENBLAS_NUM_THREADS"]:
         print("portability: OpenBLAS did not take OPENBLAS_NUM_THREADS", file=sys.stderr)
         return 1
-    command = [sys.executable, "-m", "pytest", "-n", "2", "--dist", "loadfile", "--nbval-lax",
-               "--nbval-current-env", "-p", "no:randomly", *(argv or ["notebooks"])]
-    return subprocess.run(command, env=env, cwd=ROOT).returncode
+    print("portability: executing the book's notebooks in that environment")
+    if subprocess.run([sys.executable, str(ROOT / "tools" / "execute_book.py")]).returncode:
+        print("portability: executing the notebooks failed", file=sys.stderr)
+        return 1
+    config = yaml.safe_load((ROOT / "_config.yml").read_text(encoding="utf-8"))["execute"]
+    print("portability: nbval's comparison of their checked outputs with the committed ones")
+    return int(pytest.main(["-p", "no:nbval", "-p", "no:randomly",
+                            "--nbval-lax", "--nbval-executed", str(ROOT / config["cache"]),
+                            "--rootdir", str(ROOT), *(argv or [str(ROOT / "notebooks")])],
+                           plugins=[nbval_executed]))
 
 
 if __name__ == "__main__":
