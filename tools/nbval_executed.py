@@ -9,6 +9,11 @@ a notebook run once for the book is also checked: nbval collects the cells and r
 markers, and nbval's own ``compare_outputs`` (the same skipped keys, sanitizers and stream
 handling) compares them.  A notebook with no execution in the cache that matches its code
 cells fails; so does a cell whose execution raised, unless it is marked to raise.
+
+One difference from nbval's kernel: the book's kernels draw figures inline, where nbval's (on
+Agg) leave no output at all.  A figure (a display of an ``image/png``, whose ``text/plain`` is
+``<Figure size ...>``) is therefore taken out before the comparison, as if drawn on Agg; nbval
+never compares images, and the text of a checked cell is compared as it is.
 """
 
 from __future__ import annotations
@@ -74,7 +79,8 @@ class ExecutedNbCell(nbval.IPyNbCell):
     def runtest(self) -> None:
         if self.options["skip"]:
             pytest.skip()
-        outs = copy.deepcopy(self.parent.executed[self.cell_num].outputs)
+        outs = [copy.deepcopy(out) for out in self.parent.executed[self.cell_num].outputs
+                if not _is_inline_figure(out)]
         errors = [out for out in outs if out.output_type == "error"]
         if errors and not self.options["check_exception"]:
             self.raise_cell_error("Cell execution caused an exception",
@@ -86,3 +92,10 @@ class ExecutedNbCell(nbval.IPyNbCell):
         if (self.options["check"] and not unrun
                 and not self.compare_outputs(outs, nbval.coalesce_streams(self.cell.outputs))):
             self.raise_cell_error("Cell outputs differ", "\n".join(self.comparison_traceback))
+
+
+def _is_inline_figure(output: Any) -> bool:
+    """A matplotlib figure that the inline backend displayed."""
+    data = output.get("data", {})
+    return (output.output_type == "display_data" and "image/png" in data
+            and str(data.get("text/plain", "")).startswith("<Figure size "))

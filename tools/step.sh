@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# One step of `make test`: print which step runs, run it and time it; on a failure, name the
-# step and the one command that reruns it.
+# One step of `make test`: print which step runs, run it and time it (wall clock, and the CPU
+# time of its processes: on a shared machine the first depends on the load, the second less);
+# on a failure, name the step and the one command that reruns it.
 #
 #   tools/step.sh NUMBER NAME RERUN COMMAND...     e.g. tools/step.sh 5/10 "unit tests" ".venv/bin/python -m pytest -n 2 tests" .venv/bin/python -m pytest -n 2 tests
 set -uo pipefail
@@ -10,10 +11,17 @@ start=$SECONDS
 printf '\n==> [%s] %s\n' "$number" "$name"
 "$@"
 status=$?
+# `times` (a builtin, no subshell): its second line is the user and system time of the waited-for
+# children, e.g. "1m2.500s 0m3.125s".
+times_file=$(mktemp)
+times >"$times_file"
+cpu=$(awk 'NR == 2 { split($1, u, /[ms]/); split($2, s, /[ms]/);
+                     printf "%d", 60 * u[1] + u[2] + 60 * s[1] + s[2] + 0.5 }' "$times_file")
+rm -f "$times_file"
 if [ "$status" -ne 0 ]; then
-    printf '\n==> FAILED at step [%s] %s (exit status %d, after %d s)\n' \
-        "$number" "$name" "$status" "$((SECONDS - start))" >&2
+    printf '\n==> FAILED at step [%s] %s (exit status %d, after %d s, CPU %s s)\n' \
+        "$number" "$name" "$status" "$((SECONDS - start))" "$cpu" >&2
     printf '==> rerun this step with: %s\n' "$rerun" >&2
     exit "$status"
 fi
-printf '==> [%s] %s: passed in %d s\n' "$number" "$name" "$((SECONDS - start))"
+printf '==> [%s] %s: passed in %d s (CPU %s s)\n' "$number" "$name" "$((SECONDS - start))" "$cpu"
