@@ -106,7 +106,11 @@ def _cross_covariance(model: ArrayLike, target: ArrayLike) -> tuple[Array, Array
 def svd_rotation(model: ArrayLike, target: ArrayLike, *, reflection_guard: bool = True) -> Array:
     """``R = V Uᵀ`` of Eq. (45)–(47) with the reflection guard of :func:`svd_register`, or
     without it (``reflection_guard=False``: Eq. (47) as printed, possibly a reflection)."""
-    _, _, h = _cross_covariance(model, target)
+    return _rotation(_cross_covariance(model, target)[2], reflection_guard)
+
+
+def _rotation(h: Array, reflection_guard: bool = True) -> Array:
+    """``R = V Uᵀ`` from ``H = U D Vᵀ``, Eq. (46)–(47), with or without the reflection guard."""
     u, _, vt = np.linalg.svd(h)
     v = np.swapaxes(vt, -1, -2).copy()
     ut = np.swapaxes(u, -1, -2)
@@ -129,8 +133,8 @@ def svd_register(model: ArrayLike, target: ArrayLike) -> Array:
     ``model`` and ``target`` are ``(N, 3)`` (or broadcasting batches), ``N >= 3``,
     not collinear; returns ``(4, 4)`` (or ``(..., 4, 4)``).
     """
-    model_centroid, target_centroid, _ = _cross_covariance(model, target)
-    rotation = svd_rotation(model, target)
+    model_centroid, target_centroid, h = _cross_covariance(model, target)
+    rotation = _rotation(h)
     position = target_centroid - np.einsum("...ij,...j->...i", rotation, model_centroid)
     return rp_to_trans(rotation, position)
 
