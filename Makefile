@@ -30,31 +30,36 @@ pdf: venv
 	MPLBACKEND=module://matplotlib_inline.backend_inline $(VENV)/bin/jupyter-book build . --builder singlehtml -W --keep-going
 	$(PY) tools/print_pdf.py _build/singlehtml _build/pdf/mbot-book.pdf
 
-# Every step of the CI, in order; each prints its name and time, and a failure names the step
-# and the command that reruns it (tools/step.sh).  The notebooks run twice: under nbval as they
-# are, then for the book on numpy's baseline kernels and OpenBLAS's generic one, where nbval's
+# Every step of the CI; each prints its name and time, and a failure names the step and the
+# command that reruns it (tools/step.sh).  The notebooks run twice: under nbval as they are,
+# then for the book on numpy's baseline kernels and OpenBLAS's generic one, where nbval's
 # comparison checks those executions (tools/portability.py): the checked outputs must be the
 # same on any x86-64 machine.  The book step then builds from the execution cache.
+# Independent steps run side by side on the two cores (tools/together.sh): the environment and
+# lint beside the firmware, the unit tests, benchmarks and nbval beside the book's.
 NBVAL := $(PY) -m pytest -n 2 --dist loadfile --nbval-lax --nbval-current-env -p no:randomly
 STEP := @tools/step.sh
 TEST_START := $(shell date +%s)
 
 test:
 	$(STEP) 1/10 "Debian packages" "make debs" $(MAKE) --no-print-directory debs
-	$(STEP) 2/10 "virtual environment ($(VENV) from requirements.txt)" "make venv" \
-	    $(MAKE) --no-print-directory venv
-	$(STEP) 3/10 "lint: ruff and mypy" "make lint" $(MAKE) --no-print-directory lint
-	$(STEP) 4/10 "firmware: host tests, fuzzer, simulator harness" "make -C firmware test" \
-	    $(MAKE) -C firmware test
-	$(STEP) 5/10 "unit tests" "$(PY) -m pytest -n 2 tests" $(PY) -m pytest -n 2 tests
-	$(STEP) 6/10 "benchmarks, quick" "$(PY) benchmarks/run.py --quick" $(PY) benchmarks/run.py --quick
-	$(STEP) 7/10 "notebooks under nbval" "$(NBVAL) notebooks" $(NBVAL) notebooks
-	$(STEP) 8/10 "portability: the book's execution, SIMD dispatch off, generic OpenBLAS, checked" \
-	    "$(PY) tools/portability.py" $(PY) tools/portability.py
-	$(STEP) 9/10 "book: build the HTML from the execution cache" "make book" \
-	    $(MAKE) --no-print-directory book
-	$(STEP) 10/10 "browser: every page in headless Chromium" "$(PY) -m pytest tests/browser" \
-	    $(PY) -m pytest tests/browser
+	@tools/together.sh \
+	    'tools/step.sh 2/10 "virtual environment ($(VENV) from requirements.txt)" "make venv" \
+	        $(MAKE) --no-print-directory venv && \
+	     tools/step.sh 3/10 "lint: ruff and mypy" "make lint" $(MAKE) --no-print-directory lint' \
+	    'tools/step.sh 4/10 "firmware: host tests, fuzzer, simulator harness" \
+	        "make -C firmware -j2 -O test" $(MAKE) -C firmware -j2 -O test'
+	@tools/together.sh \
+	    'tools/step.sh 5/10 "unit tests" "$(PY) -m pytest -n 2 tests" $(PY) -m pytest -n 2 tests && \
+	     tools/step.sh 6/10 "benchmarks, quick" "$(PY) benchmarks/run.py --quick" \
+	        $(PY) benchmarks/run.py --quick && \
+	     tools/step.sh 7/10 "notebooks under nbval" "$(NBVAL) notebooks" $(NBVAL) notebooks' \
+	    'tools/step.sh 8/10 "portability: the book executed on the portable code paths, checked" \
+	        "$(PY) tools/portability.py" $(PY) tools/portability.py && \
+	     tools/step.sh 9/10 "book: build the HTML from the execution cache" "make book" \
+	        $(MAKE) --no-print-directory book'
+	$(STEP) 10/10 "browser: every page in headless Chromium" "$(PY) -m pytest -n 2 tests/browser" \
+	    $(PY) -m pytest -n 2 tests/browser
 	@echo "make test: all 10 steps passed in $$(( $$(date +%s) - $(TEST_START) )) s"
 
 # ruff on the code and the notebooks, mypy on the package, tools and tests (pyproject.toml).

@@ -4,7 +4,8 @@
 #
 #   make            build/mbot.elf (+ .hex), and print flash and RAM use
 #   make sim        build/mbot_sim, the simavr harness (see README.md)
-#   make test       host unit tests (ASan/UBSan), the libFuzzer run, a harness smoke test
+#   make test       host unit tests (ASan/UBSan), the libFuzzer run, a harness smoke test (for
+#                   both controllers; `make -j2 -O test` runs the fuzzer beside the rest)
 #   make fuzz FUZZ_SECONDS=300   a longer fuzzing run
 #   make CONTROLLER=thesis ...   the thesis's D1/D2 instead of the Chapter 8 redesign (build/thesis)
 
@@ -38,18 +39,21 @@ FW_HEADERS := $(wildcard mbot/src/core/*.h mbot/src/hal/*.h)
 
 AVR_CC := avr-gcc
 AVR_CXX := avr-g++
-AVR_FLAGS := -mmcu=$(MCU) -DF_CPU=$(F_CPU) -DARDUINO=10807 -DARDUINO_AVR_UNO -DARDUINO_ARCH_AVR $(CONTROLLER_FLAGS) \
-             -Os -g -ffunction-sections -fdata-sections -Wall \
-             -I$(CORE_DIR) -I$(VARIANT_DIR)
-# gcc-avr 5.4 lacks DECIMAL_DIG, which the Arduino core's WString.cpp uses.
-AVR_CORE_FLAGS := $(AVR_FLAGS) -DDECIMAL_DIG=__DECIMAL_DIG__
+AVR_BASE_FLAGS := -mmcu=$(MCU) -DF_CPU=$(F_CPU) -DARDUINO=10807 -DARDUINO_AVR_UNO -DARDUINO_ARCH_AVR \
+                  -Os -g -ffunction-sections -fdata-sections -Wall \
+                  -I$(CORE_DIR) -I$(VARIANT_DIR)
+AVR_FLAGS := $(AVR_BASE_FLAGS) $(CONTROLLER_FLAGS)
+# gcc-avr 5.4 lacks DECIMAL_DIG, which the Arduino core's WString.cpp uses.  The core and the
+# harness do not depend on the controller: both builds share them (in build/).
+AVR_CORE_FLAGS := $(AVR_BASE_FLAGS) -DDECIMAL_DIG=__DECIMAL_DIG__
 AVR_CXXFLAGS := -std=gnu++14 -fno-exceptions -fno-threadsafe-statics -fno-rtti
 AVR_LDFLAGS := -mmcu=$(MCU) -Os -Wl,--gc-sections
 
 ARDUINO_C := $(wildcard $(CORE_DIR)/*.c)
 ARDUINO_CPP := $(wildcard $(CORE_DIR)/*.cpp)
 ARDUINO_S := $(wildcard $(CORE_DIR)/*.S)
-ARDUINO_OBJ := $(patsubst $(CORE_DIR)/%,$(BUILD)/arduino/%.o,$(ARDUINO_C) $(ARDUINO_CPP) $(ARDUINO_S))
+ARDUINO_OBJ := $(patsubst $(CORE_DIR)/%,build/arduino/%.o,$(ARDUINO_C) $(ARDUINO_CPP) $(ARDUINO_S))
+ARDUINO_LIB := build/libarduino.a
 FW_OBJ := $(BUILD)/avr/mbot.ino.o $(patsubst mbot/src/%,$(BUILD)/avr/%.o,$(CORE_SRC) $(HAL_SRC) $(HAL_ASM))
 # The control tick's path is compiled for speed (flash is plentiful; the tick budget is not).
 TICK_SRC := core/stepper hal/control_timer hal/spi_bus
@@ -66,24 +70,25 @@ SIM_CFLAGS := -std=gnu11 -O2 -Wall -Wextra -DF_CPU=$(F_CPU) $(shell pkg-config -
 SIM_LIBS := $(shell pkg-config --libs simavr 2>/dev/null || echo -lsimavr) -lutil -lm
 SIM_SRC := $(wildcard sim/*.c)
 SIM_HEADERS := $(wildcard sim/*.h)
+HARNESS := build/mbot_sim
 
-.PHONY: all sim size test host-test fuzz sim-test clean
+.PHONY: all sim size test host-test fuzz sim-test thesis-test clean
 
 all: $(BUILD)/mbot.hex size
 
-sim: $(BUILD)/mbot_sim $(BUILD)/mbot.elf
+sim: $(HARNESS) $(BUILD)/mbot.elf
 
 # --- the sketch ------------------------------------------------------------------------------
-$(BUILD)/arduino/%.c.o: $(CORE_DIR)/%.c
+build/arduino/%.c.o: $(CORE_DIR)/%.c
 	@mkdir -p $(@D)
 	$(AVR_CC) $(AVR_CORE_FLAGS) -std=gnu11 -c $< -o $@
-$(BUILD)/arduino/%.cpp.o: $(CORE_DIR)/%.cpp
+build/arduino/%.cpp.o: $(CORE_DIR)/%.cpp
 	@mkdir -p $(@D)
 	$(AVR_CXX) $(AVR_CORE_FLAGS) $(AVR_CXXFLAGS) -c $< -o $@
-$(BUILD)/arduino/%.S.o: $(CORE_DIR)/%.S
+build/arduino/%.S.o: $(CORE_DIR)/%.S
 	@mkdir -p $(@D)
 	$(AVR_CC) $(AVR_CORE_FLAGS) -x assembler-with-cpp -c $< -o $@
-$(BUILD)/libarduino.a: $(ARDUINO_OBJ)
+$(ARDUINO_LIB): $(ARDUINO_OBJ)
 	rm -f $@
 	avr-ar rcs $@ $^
 
@@ -99,8 +104,8 @@ $(BUILD)/avr/%.S.o: mbot/src/%.S $(FW_HEADERS)
 	@mkdir -p $(@D)
 	$(AVR_CC) $(AVR_FLAGS) -x assembler-with-cpp -c $< -o $@
 
-$(BUILD)/mbot.elf: $(FW_OBJ) $(BUILD)/libarduino.a
-	$(AVR_CC) $(AVR_LDFLAGS) -o $@ $(FW_OBJ) $(BUILD)/libarduino.a -lm
+$(BUILD)/mbot.elf: $(FW_OBJ) $(ARDUINO_LIB)
+	$(AVR_CC) $(AVR_LDFLAGS) -o $@ $(FW_OBJ) $(ARDUINO_LIB) -lm
 $(BUILD)/mbot.hex: $(BUILD)/mbot.elf
 	avr-objcopy -O ihex -R .eeprom $< $@
 
@@ -122,7 +127,7 @@ $(BUILD)/avr_joint_check.elf: tests/avr_joint_check.cpp mbot/src/hal/joint_step.
 	  -x assembler-with-cpp mbot/src/hal/joint_step.S
 
 # --- the simavr harness ----------------------------------------------------------------------
-$(BUILD)/mbot_sim: $(SIM_SRC) $(SIM_HEADERS)
+$(HARNESS): $(SIM_SRC) $(SIM_HEADERS)
 	@mkdir -p $(@D)
 	gcc $(SIM_CFLAGS) -o $@ $(SIM_SRC) $(SIM_LIBS)
 
@@ -145,12 +150,16 @@ fuzz: $(BUILD)/fuzz_parser
 	  test $${PIPESTATUS[0]} -eq 0 && echo "fuzz: $(FUZZ_SECONDS) s, no crash"
 
 sim-test: sim $(BUILD)/avr_joint_check.elf
-	tests/sim_smoke.sh $(BUILD)
+	tests/sim_smoke.sh $(BUILD) $(HARNESS)
 
 test: all host-test sim-test fuzz
 ifeq ($(CONTROLLER),redesign)
-	$(MAKE) CONTROLLER=thesis host-test sim-test   # the thesis's D1/D2 build stays green too
+test: thesis-test
 endif
+
+# The thesis's D1/D2 build stays green too (after the shared core and harness are built).
+thesis-test: $(ARDUINO_LIB) $(HARNESS)
+	$(MAKE) CONTROLLER=thesis host-test sim-test
 
 clean:
 	rm -rf $(BUILD)
