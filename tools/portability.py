@@ -96,7 +96,9 @@ def main(argv: list[str]) -> int:
         return 1
     config = yaml.safe_load((ROOT / "_config.yml").read_text(encoding="utf-8"))["execute"]
     print("portability: nbval's comparison of their checked outputs with the committed ones")
+    # nbval is imported before pytest could rewrite its asserts (it has none to rewrite)
     return int(pytest.main(["-p", "no:nbval", "-p", "no:randomly",
+                            "-W", "ignore::pytest.PytestAssertRewriteWarning",
                             "--nbval-lax", "--nbval-executed", str(ROOT / config["cache"]),
                             "--rootdir", str(ROOT), *(argv or [str(ROOT / "notebooks")])],
                            plugins=[nbval_executed]))
