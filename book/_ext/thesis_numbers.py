@@ -16,6 +16,7 @@ Images inside a figure take their alt text from the caption.
 
 from __future__ import annotations
 
+import functools
 import re
 from pathlib import Path
 from typing import Any, cast
@@ -119,9 +120,17 @@ def init(app: Sphinx) -> None:
 
 
 def _claim_notebooks() -> dict[str, str]:
-    """The docname of the notebook that checks each claim (from ``data/claims/*.yaml``)."""
+    """The docname of the notebook that checks each claim (from ``data/claims/*.yaml``),
+    read again only when a ledger file changed (every unresolved claim reference asks)."""
+    paths = sorted((ROOT / "data" / "claims").glob("*.yaml"))
+    return _read_claim_notebooks(tuple((p, p.stat().st_mtime_ns, p.stat().st_size)
+                                       for p in paths))
+
+
+@functools.lru_cache(maxsize=1)
+def _read_claim_notebooks(files: tuple[tuple[Path, int, int], ...]) -> dict[str, str]:
     out = {}
-    for path in sorted((ROOT / "data" / "claims").glob("*.yaml")):
+    for path, _, _ in files:
         raw = yaml.safe_load(path.read_text(encoding="utf-8"))
         for entry in raw.get("claims", []):
             out[str(entry["id"])] = str(raw["notebook"]).removesuffix(".ipynb")
