@@ -2,7 +2,7 @@ title: Results of our own system, beyond the thesis
 notebook: notebooks/ch08_controller_redesign.ipynb
 results:
 - id: r8.linear.rise_inner
-  source: §4.1.1, Eq. (53)
+  source: §4.1, Eq. (53)
   quantity: velocity-loop rise time of the redesign, worst joint and inertia (linear model)
   unit: ms
   kind: upper-bound
@@ -15,7 +15,7 @@ results:
   status: meets
   evidence: companion
 - id: r8.linear.overshoot_inner
-  source: §4.1.1, Eq. (56)
+  source: §4.1, Eq. (56)
   quantity: velocity-loop overshoot of the redesign, worst joint and inertia (linear model)
   unit: '%'
   kind: upper-bound
@@ -28,7 +28,7 @@ results:
   status: meets
   evidence: companion
 - id: r8.linear.rise_outer
-  source: §4.1.1, Eq. (60)
+  source: §4.1, Eq. (60)
   quantity: position-loop rise time of the redesign, worst joint and inertia (linear model)
   unit: ms
   kind: upper-bound
@@ -41,12 +41,12 @@ results:
   status: meets
   evidence: companion
 - id: r8.linear.settling_outer
-  source: §4.1.1, Eq. (61)
+  source: §4.1, Eq. (61)
   quantity: position-loop settling time of the redesign, worst joint and inertia (linear model)
   unit: ms
   kind: upper-bound
   target: 96
-  ours: 28.8
+  ours: 35.2
   tolerance:
     abs: 0
   regression:
@@ -59,7 +59,7 @@ results:
   unit: counts
   kind: upper-bound
   target: 1.0
-  ours: 0.58
+  ours: 0.61
   tolerance:
     abs: 0
   regression:
@@ -85,20 +85,98 @@ results:
   unit: counts
   kind: upper-bound
   target: 1.0
-  ours: 0.94
+  ours: 0.98
   tolerance:
     abs: 0
   regression:
     abs: 0.05
   status: meets
   evidence: companion
+- id: r8.random.peak_to_peak_max
+  source: Chapter 8, firmware in the loop
+  quantity: 'random steps in the octant, random inertias: largest peak-to-peak over the last second (redesign)'
+  unit: counts
+  kind: upper-bound
+  target: 2.0
+  ours: 0.0
+  tolerance:
+    abs: 0
+  regression:
+    abs: 0.05
+  status: meets
+  evidence: companion
+- id: r8.random.settling_max
+  source: §4.1, Eq. (61)
+  quantity: 'random steps in the octant, random inertias: longest settling into max(1 % of the step, 1
+    count) from the end of the planned profile (redesign)'
+  unit: ms
+  kind: upper-bound
+  target: 96
+  ours: 24.8
+  tolerance:
+    abs: 0
+  regression:
+    abs: 1.0
+  status: meets
+  evidence: companion
+- id: r8.random.overshoot_max
+  source: §4.1, Eq. (62)
+  quantity: 'random steps in the octant, random inertias: largest overshoot past the target (redesign)'
+  unit: counts
+  kind: upper-bound
+  target: 1.0
+  ours: 1.31
+  tolerance:
+    abs: 0
+  regression:
+    abs: 0.05
+  status: misses
+  evidence: companion
+  note: '"No overshoot" (zeta = 1) read as at most one sensor count. Arriving at the end of a profiled
+    move, a joint can hover at the boundary between the count nearest its target and the next; each toggle
+    of the reading kicks the command (the estimate and the feed-forward step), and it passes the target
+    by a little more than one count before it rests. Feed-forwards of 0.6 and 1.5 times the sliding friction,
+    K_p 90 /s and K 14 V per rad/s each left a larger worst overshoot over the same steps.'
+- id: r8.sim20.settling_max
+  source: §4.1, Eq. (61)
+  quantity: 'simulate_cascade, steps of 1-10 counts at the corners of friction, k_m and inertia at +-20
+    %: longest settling into one count (redesign)'
+  unit: ms
+  kind: upper-bound
+  target: 96
+  ours: 99.0
+  tolerance:
+    abs: 0
+  regression:
+    abs: 1.0
+  status: misses
+  evidence: companion
+  note: At friction x1.2 and k_m x0.8 the drive breaks away only at 1.5 V (95 mA x 1.2 / 0.8 through R_a);
+    the feed-forward with one count of error gives 1.04 V, so a one-count step waits for the integrator
+    and settles just beyond 96 ms. Every other corner settles well within it.
+- id: r8.sim20.overshoot_max
+  source: §4.1, Eq. (62)
+  quantity: 'simulate_cascade, steps of 1-10 counts at the corners of friction, k_m and inertia at +-20
+    %: largest overshoot past the target (redesign)'
+  unit: counts
+  kind: upper-bound
+  target: 1.0
+  ours: 1.08
+  tolerance:
+    abs: 0
+  regression:
+    abs: 0.05
+  status: misses
+  evidence: companion
+  note: 'The same corner (friction x1.2, k_m x0.8): the one-count step that waits for the integrator slips
+    past the count nearest its target by a little more than one count.'
 - id: r8.fig6_8.position_error
   source: §6.4, Fig. 6.8 scenario
   quantity: positioning error along the 1-57 deg LSPB, firmware in the loop (redesign)
   unit: rad
   kind: upper-bound
   target: 0.001
-  ours: 0.00069
+  ours: 0.00077
   tolerance:
     abs: 0
   regression:
@@ -111,7 +189,7 @@ results:
   unit: us
   kind: upper-bound
   target: 200
-  ours: 199.12
+  ours: 182.75
   tolerance:
     abs: 0
   regression:

@@ -5,8 +5,9 @@ For every page: no console errors or uncaught exceptions; no request leaves loca
 one is blocked and reported); every local link, image, script and stylesheet resolves, with
 its ``#fragment``; every image has loaded; MathJax has typeset every formula and no raw
 ``$$`` is left; each figure the notebook draws (a cell with ``plt.show()``) has an image, and
-each 3-D scene (``viz.show_in_book``) a meshcat viewer with its canvas.  A screenshot of each
-page goes to ``_build/screenshots/``.
+each 3-D scene (``viz.show_in_book``) a meshcat viewer with its canvas; each figure is
+captioned, takes its alt text from the caption and is legible as shown (``figure_problems``).
+A screenshot of each page goes to ``_build/screenshots/``.
 
 Built for a loaded, shared 2-core CI machine: the pages are served by a threaded HTTP server in
 its own process (it never waits for this one); external requests are refused by the browser's
@@ -21,16 +22,20 @@ Run after ``make book`` (``make test`` does both): ``pytest tests/browser``.
 from __future__ import annotations
 
 import functools
+import io
 import re
 import subprocess
 import sys
+import tarfile
 import time
 from collections.abc import Iterator
 from pathlib import Path
-from urllib.parse import unquote, urlsplit
+from urllib.parse import unquote, urljoin, urlsplit
+from urllib.request import urlopen
 
 import nbformat
 import pytest
+from PIL import Image
 from playwright.sync_api import (
     BrowserContext,
     ConsoleMessage,
@@ -41,6 +46,8 @@ from playwright.sync_api import (
     sync_playwright,
 )
 from sphinx_external_toc.parsing import parse_toc_yaml
+
+from mbotlib.presentation.plotting import HIDPI, SMALLEST_TEXT_KEY, UNITLESS_AXES_KEY
 
 ROOT = Path(__file__).resolve().parents[2]
 HTML = ROOT / "_build" / "html"
@@ -58,6 +65,9 @@ SCREENSHOT_HEIGHT = 10000
 #: Each page has this long, from opening it to its screenshot: generous, because a loaded 2-core
 #: CI runner draws the 3-D scenes in software (an idle machine needs about 3 s for most pages).
 PAGE_BUDGET_S = 180
+
+#: The smallest text a figure may show, in CSS pixels (tick labels, legends, diagram labels).
+MIN_TEXT_PX = 11.0
 
 #: Every page of the toc, and the two that Sphinx adds.
 PAGES = [*parse_toc_yaml(ROOT / "_toc.yml"), "genindex", "search"]
@@ -86,6 +96,18 @@ _COLLECT = """async () => {
     overflowing: [...document.querySelectorAll('div.cell_output pre')]
                  .filter(e => e.scrollWidth > e.clientWidth + 1)
                  .map(e => e.textContent.slice(0, 80)),
+    figures: [...document.querySelectorAll('div.cell_output img')].map(i => {
+      const figure = i.closest('figure');
+      const caption = figure && figure.querySelector('figcaption .caption-text');
+      const box = getComputedStyle(i.parentElement);
+      return {src: i.src, alt: i.alt, natural: i.naturalWidth,
+              intended: parseFloat(i.style.width) || Number(i.getAttribute('width'))
+                        || i.naturalWidth,
+              shown: i.getBoundingClientRect().width,
+              column: i.parentElement.clientWidth - parseFloat(box.paddingLeft)
+                      - parseFloat(box.paddingRight),
+              caption: caption ? caption.textContent.trim() : null};
+    }),
     cells: [...document.querySelectorAll('div.cell')].map(c => ({
       images: c.querySelectorAll('.cell_output img').length,
       scenes: c.querySelectorAll('.cell_output iframe.mbot-meshcat').length})),
@@ -261,6 +283,45 @@ def watch(page: Page, origin: str, problems: list[str]) -> None:
         if failed.url.startswith(origin + "/") else None)
 
 
+def figure_problems(figures: list[dict], origin: str) -> list[str]:
+    """Each figure a notebook draws is captioned, its alt text is its caption, and it is shown
+    at its intended width (not shrunk into the column) from an image of ``HIDPI`` times as
+    many pixels, whose smallest text (recorded in the PNG by the book's figure formatter,
+    :func:`mbotlib.presentation.plotting.figure_png`) is at least ``MIN_TEXT_PX`` CSS pixels
+    as shown, and whose every axis with tick labels has a unit."""
+    out = []
+    for figure in figures:
+        name = urlsplit(figure["src"]).path.rsplit("/", 1)[-1][:12]
+        if figure["caption"] is None:
+            out.append(f"figure {name}: no caption")
+        elif figure["alt"] != figure["caption"]:
+            out.append(f"figure {name}: alt text {figure['alt'][:40]!r} is not its caption "
+                       f"{figure['caption'][:40]!r}")
+        if figure["shown"] < figure["intended"] - 0.5:
+            out.append(f"figure {name}: {figure['intended']} px wide, shrunk to "
+                       f"{figure['shown']:.0f} px by the {figure['column']:.0f} px column")
+        if figure["natural"] < HIDPI * figure["shown"] - 1:
+            out.append(f"figure {name}: {figure['natural']} px for {figure['shown']:.0f} px "
+                       f"shown (under {HIDPI}x for high-DPI screens)")
+        target = _local_target(figure["src"], origin)
+        recorded, unitless = None, None
+        if target is not None and target[0].suffix == ".png" and target[0].is_file():
+            with Image.open(target[0]) as png:
+                recorded = png.info.get(SMALLEST_TEXT_KEY)
+                unitless = png.info.get(UNITLESS_AXES_KEY)
+        if recorded is None:
+            out.append(f"figure {name}: no record of its text size (not drawn by the book's "
+                       f"figure formatter)")
+            continue
+        if unitless:
+            out.append(f"figure {name}: axes without a unit: {unitless}")
+        text_px = float(recorded) * figure["shown"] / max(figure["natural"], 1)
+        if text_px < MIN_TEXT_PX:
+            out.append(f"figure {name}: smallest text {text_px:.1f} px as shown "
+                       f"(under {MIN_TEXT_PX} px)")
+    return out
+
+
 def content_problems(docname: str, found: dict, origin: str) -> list[str]:
     """What is wrong with the links, images, math and outputs that ``_COLLECT`` found."""
     out = link_problems(found["links"], found["resources"], origin)
@@ -271,6 +332,7 @@ def content_problems(docname: str, found: dict, origin: str) -> list[str]:
     out += [f"MathJax error: {text}" for text in found["math_errors"]]
     out += [f"raw TeX in the text: {text!r}" for text in found["raw_tex"]]
     out += [f"output wider than its box: {text!r}" for text in found["overflowing"]]
+    out += figure_problems(found["figures"], origin)
     expected = expected_outputs(docname)
     if expected is not None:
         if len(expected) != len(found["cells"]):
@@ -393,3 +455,63 @@ def test_requests_leaving_localhost_are_refused_and_reported(origin: str,
     assert sorted(failed) == ["http://93.184.215.14/b.png", "http://example.com/a.png"]
     assert sorted(p for p in problems if p.startswith("external")) == [
         "external request http://93.184.215.14/b.png", "external request http://example.com/a.png"]
+
+
+def _download_links(docname: str, css_class: str) -> list[str]:
+    """The hrefs of the links of ``css_class`` on a built page."""
+    text = (HTML / f"{docname}.html").read_text(encoding="utf-8")
+    return re.findall(rf'<a class="[^"]*\b{css_class}\b[^"]*" href="([^"]+)"', text)
+
+
+def _fetch(origin: str, docname: str, href: str) -> bytes:
+    """A link of a page, fetched from the book's server as a reader's browser would."""
+    url = urljoin(f"{origin}/{docname}.html", href)
+    with urlopen(url, timeout=60) as reply:
+        return bytes(reply.read())
+
+
+@pytest.mark.parametrize("docname", [d for d in PAGES if expected_outputs(d) is not None])
+def test_each_notebook_page_offers_the_notebook_with_its_results(docname: str,
+                                                                  origin: str) -> None:
+    """The link under the title resolves to the executed notebook: the same cells as the
+    committed one, and an image in the outputs of every cell that draws a figure (the
+    committed notebook keeps none)."""
+    links = _download_links(docname, "mbot-executed-download")
+    assert len(links) == 1, f"{docname}: {len(links)} links to the executed notebook"
+    executed = nbformat.reads(_fetch(origin, docname, links[0]).decode("utf-8"), as_version=4)
+    source = _source(docname)
+    assert source is not None
+    committed = nbformat.read(source, as_version=4)
+    assert [c.source for c in executed.cells] == [c.source for c in committed.cells]
+    missing = [i for i, cell in enumerate(executed.cells, start=1)
+               if cell.cell_type == "code" and "plt.show()" in cell.source
+               and not any("image/png" in o.get("data", {}) for o in cell.outputs)]
+    assert not missing, f"{docname}: code cells {missing} draw a figure but have no image"
+
+
+@pytest.mark.parametrize("docname", ["book/intro", "book/howto"])
+def test_the_source_archive_is_linked_and_holds_the_sources(docname: str, origin: str) -> None:
+    """The archive resolves, is one directory named as the link says, holds what rebuilds the
+    book, and, built from a git commit, exactly the commit's files."""
+    text = (HTML / f"{docname}.html").read_text(encoding="utf-8")
+    (href,) = set(_download_links(docname, "mbot-source-archive"))
+    name = Path(unquote(href)).name.removesuffix(".tar.gz")
+    holds = re.search(r'mbot-source-archive[^>]*>.*?</a>\s*\(([^)]*)\)', text, re.DOTALL)
+    assert holds is not None, f"{docname}: the link does not say what the archive holds"
+    archive = tarfile.open(fileobj=io.BytesIO(_fetch(origin, docname, href)), mode="r:gz")
+    files = {m.name.removeprefix(f"{name}/") for m in archive.getmembers() if m.isfile()}
+    outside = [m.name for m in archive.getmembers()
+               if m.name != name and not m.name.startswith(f"{name}/")]
+    assert not outside, f"the archive is not one directory {name}: {outside[:5]}"
+    assert {"Makefile", "requirements.txt", "pyproject.toml", "_toc.yml", "book/intro.md",
+            "notebooks/ch02_kinematics.ipynb", "data/claims/ch02-kinematics.yaml"} <= files
+    assert not [f for f in files if f.startswith((".venv/", "_build/", ".git/"))]
+    match = re.fullmatch(r"mbot-book-([0-9a-f]{12})(-modified)?", name)
+    if match is not None:
+        assert holds[1].startswith(f"commit {match[1]}"), holds[1]
+        tracked = subprocess.run(["git", "-C", str(ROOT), "ls-tree", "-r", "--name-only",
+                                  match[1]], capture_output=True, text=True)
+        if tracked.returncode == 0 and not match[2]:
+            assert files == set(tracked.stdout.split()), "the archive is not the commit's files"
+    else:
+        assert name == "mbot-book-source" and "not a git checkout" in holds[1], name

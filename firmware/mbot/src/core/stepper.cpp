@@ -1,5 +1,7 @@
 #include "stepper.h"
 
+#include "critical.h"
+
 namespace mbot {
 namespace stepper {
 
@@ -27,7 +29,7 @@ void hold_measured(Joint& joint) {
 void stop_step(State& s) {
   if (s.stop_request & kStopBrake) {
     for (Joint& joint : s.joint) {
-      joint.step.velocity_reference = 0;
+      joint.step.velocity_reference = 0;  // (the friction share leaves at the next outer tick)
       joint.step.feedforward = 0;
     }
     s.tail = s.head;
@@ -46,10 +48,15 @@ void stop_step(State& s) {
 }
 
 void complete_hold(State& s) {
-  for (uint8_t j = 0; j < kJoints; ++j) {
-    if (s.stop_request & (1u << j)) hold_measured(s.joint[j]);
+  // One joint per critical section: the tick's entry waits for one hold at most (the spin
+  // absorbs that), and a tick in between takes the rest itself.
+  for (uint8_t j = 0, bit = 1; j < kJoints; ++j, bit <<= 1) {
+    CriticalSection guard;
+    if (s.stop_request & bit) {
+      hold_measured(s.joint[j]);
+      s.stop_request = static_cast<uint8_t>(s.stop_request & ~bit);
+    }
   }
-  s.stop_request &= kStopBrake;
 }
 
 void set_limit_window(Joint& joint) {
@@ -95,6 +102,7 @@ __attribute__((noinline)) uint16_t tick_joint_rarely(State& s, uint8_t j, uint16
   }
   joint.step.lag.reset();  // never drive on stale data: off until a reset
   joint.step.velocity = joint.step.velocity_reference = 0;
+  joint.step.clear_friction();
   return kDacMidScale;
 }
 
