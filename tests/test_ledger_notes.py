@@ -79,3 +79,32 @@ def test_units_are_shown_with_their_symbols() -> None:
     numbers = [c for c in claims.load_ledger().values() if c.kind != "expression"]
     shown = ledger_tables.claims_table(numbers, ("thesis", "ours"))
     assert "*" not in shown and "^" not in shown
+
+
+#: The plain-text quantities (printed by the checks and shown by the report) write their math in
+#: Unicode; quoted thesis text keeps the thesis's own spelling.
+QUANTITY_ASCII = {kind: ASCII_MATH[kind] for kind in (
+    "'+-' (write ±)", "'pi' (write π, or \\pi in math)",
+    "'^' as a power (write ², or a formula in $...$)",
+    "an ASCII relation (write ≤, ≥, ≠, ≪, →)", "an ASCII unit (write Ω, µH, µs, µm)",
+    "e-notation (write × 10ⁿ)")}
+QUANTITY_ASCII["a Greek letter spelled out (write θ, τ, ω, ζ, σ)"] = \
+    r"(?<![A-Za-z])(theta|tau|omega|zeta|sigma)"
+QUANTITY_ASCII["'x' as times (write ×)"] = r"\d x \d"
+THESIS_QUOTE = re.compile(r"(?<![A-Za-z])'[^']*'(?![A-Za-z])")
+
+
+def test_quantity_ascii_finds_each_kind_and_spares_thesis_quotes() -> None:
+    bad = "±2pi/3 +-1, Px^2, t_r <= 4.8, 800 us, 3.1676e5, theta4, 40 x 40"
+    found = {kind for kind, pattern in QUANTITY_ASCII.items() if re.search(pattern, bad)}
+    assert found == set(QUANTITY_ASCII)
+    good = "±2π/3, Px², t_r ≤ 4.8, 800 µs, 3.1676 × 10⁵, θ4, 40 × 40 ('800[us] or R = VU^T')"
+    prose = THESIS_QUOTE.sub(" ", good)
+    assert not [kind for kind, pattern in QUANTITY_ASCII.items() if re.search(pattern, prose)]
+
+
+@pytest.mark.parametrize("claim", list(claims.load_ledger().values()), ids=lambda c: c.id)
+def test_quantities_have_no_ascii_math(claim: claims.Claim) -> None:
+    prose = THESIS_QUOTE.sub(" ", claim.quantity)
+    found = [kind for kind, pattern in QUANTITY_ASCII.items() if re.search(pattern, prose)]
+    assert not found, f"{claim.id}: {claim.quantity!r}: " + "; ".join(found)

@@ -54,7 +54,7 @@ claims:
     0.0023056 (which would give 2.1121 × 10⁻⁸).
 - id: appA.a4.motor_dry
   source: Appendix A.4, Fig. A.7.3
-  quantity: motor dry friction tau_MDry
+  quantity: motor dry friction τ_MDry
   unit: N*m
   thesis: 2.4939e-05
   ours: 2.49393243083e-05
@@ -65,7 +65,7 @@ claims:
   note: Intercept of the same fit; with the printed 0.0023056 V·s it would be 2.5209 × 10⁻⁵.
 - id: appA.a5.motor_shaft_speed
   source: Table A.4
-  quantity: motor-shaft speed column, omega_mg = (V - R I)/K_t
+  quantity: motor-shaft speed column, ω_mg = (V - R I)/K_t
   unit: rad/s
   thesis:
   - 878.6
@@ -175,7 +175,7 @@ claims:
     not resolved by these data (62 % relative error).'
 - id: appA.t51.tau_D_dry
   source: Table 5.1
-  quantity: drive dry friction tau_Dry
+  quantity: drive dry friction τ_Dry
   unit: N*m
   thesis: 4.02e-05
   ours: 4.02137534015e-05
@@ -197,7 +197,7 @@ claims:
   note: ''
 - id: appA.t51.tau_M_dry
   source: Table 5.1
-  quantity: motor dry friction tau_MDry
+  quantity: motor dry friction τ_MDry
   unit: N*m
   thesis: 2.49e-05
   ours: 2.49393243083e-05
@@ -246,7 +246,7 @@ claims:
     (which would print 1.15E+01). Our parameter set takes it too, as Eq. (87) requires.
 - id: appA.t51.tau_M_stic
   source: Table 5.1
-  quantity: motor stiction tau_MStic
+  quantity: motor stiction τ_MStic
   unit: N*m
   thesis: 0.000136
   ours: 0.000135866506089
@@ -257,7 +257,7 @@ claims:
   note: From A.6 ($k_m \cdot 70.5\,\mathrm{mA} - \tau_{M,\mathrm{dry}}$).
 - id: appA.t51.tau_D_stic
   source: Table 5.1
-  quantity: drive stiction tau_DStic
+  quantity: drive stiction τ_DStic
   unit: N*m
   thesis: 0.000192
   ours: 0.000191749383319

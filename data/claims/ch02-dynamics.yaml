@@ -5,7 +5,7 @@ claims:
 - id: ch2.gravity.tau2_max
   source: §2.8.3, Fig. 2.3
   quantity: maximum gravity torque of joint 2, arm reached out horizontally (straight arm swept in q2
-    over +-2pi/3)
+    over ±2π/3)
   unit: mN*m
   thesis: 33.9
   ours: 33.972134967
@@ -18,7 +18,7 @@ claims:
     from this value (it gives $d_5$ = 59.7 mm).'
 - id: ch2.gravity.tau5_max
   source: §2.8.3, Fig. 2.3
-  quantity: maximum gravity torque of joint 5 over all poses with joints in +-2pi/3
+  quantity: maximum gravity torque of joint 5 over all poses with joints in ±2π/3
   unit: mN*m
   thesis: 0.88
   ours: 1.68897720614
@@ -38,7 +38,7 @@ claims:
     the plotted range.'
 - id: ch2.inertia.m11_variation
   source: §2.8.4, Fig. 2.4
-  quantity: variation (max - min) of M11 over q2, q3 in +-2pi/3 (other joints 0)
+  quantity: variation (max - min) of M11 over q2, q3 in ±2π/3 (other joints 0)
   unit: g*mm^2
   thesis: 312000.0
   ours: 333110.242953
@@ -72,7 +72,7 @@ claims:
     rotor, and $d_5$ (which moves the variation, not the floor).'
 - id: ch2.inertia.conclusion_floor
   source: §7.2
-  quantity: the conclusion's 'largest inertia variation' 3.1676e5 g mm^2, read as min(M11) = variation/(factor
+  quantity: the conclusion's 'largest inertia variation' 3.1676 × 10⁵ g·mm², read as min(M11) = variation/(factor
     - 1) from the printed §2.8.4 values
   unit: g*mm^2
   thesis: 316760.0
@@ -104,7 +104,7 @@ claims:
     used this value read as 2.3918 × 10⁻⁴).'
 - id: ch2.traj.eq40
   source: Eq. (40)
-  quantity: cubic coefficient a0 from theta(0) = theta0
+  quantity: cubic coefficient a0 from θ(0) = θ0
   unit: rad
   kind: expression
   thesis: theta0
@@ -178,8 +178,8 @@ claims:
     too (printed in the cell).
 - id: ch2.gravity.largest_joint
   source: §2.8.3, p. 21
-  quantity: the joint with the largest gravity torque over 60,000 random poses with joints in +-2pi/3
-    ('The second link has the highest gravity torque')
+  quantity: the joint with the largest gravity torque over 60,000 random poses with joints in ±2π/3 ('The
+    second link has the highest gravity torque')
   unit: '-'
   kind: number
   thesis: 2

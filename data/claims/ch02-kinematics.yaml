@@ -158,7 +158,7 @@ claims:
   note: ''
 - id: ch2.ik.eq6
   source: Eq. (6)
-  quantity: 6P, the base origin seen from frame 6, as a function of theta4..theta6
+  quantity: 6P, the base origin seen from frame 6, as a function of θ4..θ6
   unit: m
   kind: expression
   thesis: Matrix([d5*s6 + a3*c4*s6 + a3*s4*c5*c6, d5*c6 + a3*c4*c6 - a3*c5*s4*s6, -a3*s4*s5])
@@ -170,7 +170,7 @@ claims:
   note: ''
 - id: ch2.ik.eq9
   source: Eq. (9)
-  quantity: Px^2 + Py^2 + Pz^2 in terms of k1 = d5 + a3 c4, k2 = a3 s4 (Eq. (8))
+  quantity: Px² + Py² + Pz² in terms of k1 = d5 + a3 c4, k2 = a3 s4 (Eq. (8))
   unit: m^2
   kind: expression
   thesis: (d5 + a3*c4)**2 + (a3*s4)**2
@@ -181,7 +181,7 @@ claims:
   note: ''
 - id: ch2.ik.eq10
   source: Eq. (10)
-  quantity: c4 from p = Px^2 + Py^2 + Pz^2
+  quantity: c4 from p = Px² + Py² + Pz²
   unit: '-'
   kind: expression
   thesis: (p - d5**2 - a3**2)/(2*d5*a3)
@@ -192,7 +192,7 @@ claims:
   note: ''
 - id: ch2.ik.eq11
   source: Eq. (11)
-  quantity: 'max |theta4 from +-acos(c4) - theta4| over the test poses (thesis implies 0: ''Eq. (11)'')'
+  quantity: 'max |θ4 from ±acos(c4) - θ4| over the test poses (thesis implies 0: ''Eq. (11)'')'
   unit: rad
   thesis: 0.0
   ours: 0.0
@@ -206,8 +206,7 @@ claims:
   note: ''
 - id: ch2.ik.eq12
   source: Eq. (12)
-  quantity: 'max |theta4 from the half-angle form - theta4| over the test poses (thesis implies 0: ''Eq.
-    (12)'')'
+  quantity: 'max |θ4 from the half-angle form - θ4| over the test poses (thesis implies 0: ''Eq. (12)'')'
   unit: rad
   thesis: 0.0
   ours: 0.0
@@ -235,8 +234,7 @@ claims:
   note: ''
 - id: ch2.ik.eq15
   source: Eq. (15)
-  quantity: 'max |theta5 from asin / pi - asin - theta5| over the test poses (thesis implies 0: ''Eq.
-    (15)'')'
+  quantity: 'max |θ5 from asin / π - asin - θ5| over the test poses (thesis implies 0: ''Eq. (15)'')'
   unit: rad
   thesis: 0.0
   ours: 0.0
@@ -274,7 +272,7 @@ claims:
     two meanings.
 - id: ch2.ik.eq21_phi
   source: Eq. (19), (21)
-  quantity: 'max |atan2(Px, Py) - atan(Py/Px)| (mod pi) over the test poses, the identity printed in Eq.
+  quantity: 'max |atan2(Px, Py) - atan(Py/Px)| (mod π) over the test poses, the identity printed in Eq.
     (21) (thesis implies 0: ''tan^-1(Py/Px) = Atan2(Px, Py)'')'
   unit: rad
   thesis: 0.0
@@ -291,8 +289,8 @@ claims:
     P_y)$ correctly (it follows from writing $P_x = \rho \sin\beta$, $P_y = \rho \cos\beta$), see {claim}`ch2.ik.eq21`.'
 - id: ch2.ik.eq21
   source: Eq. (21)
-  quantity: 'max |theta6 = atan2(Px, Py) - atan2(k2, k1) - theta6| (wrapped) over the test poses (thesis
-    implies 0: ''Eq. (21)'')'
+  quantity: 'max |θ6 = atan2(Px, Py) - atan2(k2, k1) - θ6| (wrapped) over the test poses (thesis implies
+    0: ''Eq. (21)'')'
   unit: rad
   thesis: 0.0
   ours: 0.0
@@ -306,7 +304,7 @@ claims:
   note: ''
 - id: ch2.ik.eq23
   source: Eq. (23)
-  quantity: 3_0R = (0R3)^T as a function of theta1..theta3
+  quantity: 3_0R = (0R3)ᵀ as a function of θ1..θ3
   unit: '-'
   kind: expression
   thesis: Matrix([[c1*s2*c3 - s1*s3, s1*s2*c3 + c1*s3, c2*c3], [-c1*s2*s3 - s1*c3, -s1*s2*s3 + c1*c3,
@@ -323,7 +321,7 @@ claims:
     with ${}^3_6R$ a function of $\theta_4 \ldots \theta_6$ from Eq. (6)-(21).'
 - id: ch2.ik.eq24
   source: Eq. (24)
-  quantity: 'max |theta2 from Eq. (24) - theta2| over the test poses (thesis implies 0: ''Eq. (24)'')'
+  quantity: 'max |θ2 from Eq. (24) - θ2| over the test poses (thesis implies 0: ''Eq. (24)'')'
   unit: rad
   thesis: 0.0
   ours: 0.0
@@ -337,7 +335,7 @@ claims:
   note: ''
 - id: ch2.ik.eq25
   source: Eq. (25)
-  quantity: 'max |theta3 from Eq. (25) - theta3| over the test poses (thesis implies 0: ''Eq. (25)'')'
+  quantity: 'max |θ3 from Eq. (25) - θ3| over the test poses (thesis implies 0: ''Eq. (25)'')'
   unit: rad
   thesis: 0.0
   ours: 0.0
@@ -351,7 +349,7 @@ claims:
   note: ''
 - id: ch2.ik.eq26
   source: Eq. (26)
-  quantity: 'max |theta1 from Eq. (26) - theta1| over the test poses (thesis implies 0: ''Eq. (26)'')'
+  quantity: 'max |θ1 from Eq. (26) - θ1| over the test poses (thesis implies 0: ''Eq. (26)'')'
   unit: rad
   thesis: 0.0
   ours: 0.0
@@ -410,7 +408,7 @@ claims:
     (joints 1-3) and $\det J_{22} = -a_3^2 d_5 \sin^2\theta_4 \cos\theta_5$ (joints 4-6).
 - id: ch2.sing.eq31
   source: Eq. (31)
-  quantity: 'max |det J| at q2 = pi/2, q3 = pi/2 (other joints random) (thesis implies 0: ''Eq. (31)'')'
+  quantity: 'max |det J| at q2 = π/2, q3 = π/2 (other joints random) (thesis implies 0: ''Eq. (31)'')'
   unit: m^3
   thesis: 0.0
   ours: 0.0
@@ -425,7 +423,7 @@ claims:
     when $\cos\theta_2 = 0$).'
 - id: ch2.sing.eq32
   source: Eq. (32)
-  quantity: 'max |det J| at q4 = pi (other joints random) (thesis implies 0: ''Eq. (32)'')'
+  quantity: 'max |det J| at q4 = π (other joints random) (thesis implies 0: ''Eq. (32)'')'
   unit: m^3
   thesis: 0.0
   ours: 0.0
@@ -440,7 +438,7 @@ claims:
     p \rVert = a_3 + d_5$), which is the singularity §6.1.2 invokes at $q = 0$.
 - id: ch2.sing.eq33
   source: Eq. (33)
-  quantity: 'max |det J| at q2 = pi/2, q6 = pi (other joints random) (thesis implies 0: ''Eq. (33)'')'
+  quantity: 'max |det J| at q2 = π/2, q6 = π (other joints random) (thesis implies 0: ''Eq. (33)'')'
   unit: m^3
   thesis: 0.0
   ours: 0.0
@@ -454,7 +452,7 @@ claims:
   note: 'The same shoulder singularity as Eq. (31): $q_6$ is immaterial.'
 - id: ch2.sing.eq34
   source: Eq. (34)
-  quantity: 'max |det J| at q5 = pi/2, q6 = pi (other joints random) (thesis implies 0: ''Eq. (34)'')'
+  quantity: 'max |det J| at q5 = π/2, q6 = π (other joints random) (thesis implies 0: ''Eq. (34)'')'
   unit: m^3
   thesis: 0.0
   ours: 0.0
@@ -468,7 +466,7 @@ claims:
   note: Wrist singularity $\cos\theta_5 = 0$ (axes 4 and 6 align); $q_6$ is immaterial.
 - id: ch2.workspace.envelope
   source: §2.1; §6.1.2
-  quantity: 'a 40 x 40 x 30 mm box lies inside the first-octant reachable workspace (thesis implies 1:
+  quantity: 'a 40 × 40 × 30 mm box lies inside the first-octant reachable workspace (thesis implies 1:
     ''constrained to a maximum envelope of 40[mm] x 40[mm] x 30[mm]'')'
   unit: '-'
   thesis: 1

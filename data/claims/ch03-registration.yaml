@@ -17,7 +17,7 @@ claims:
     the ${}^T$ belongs to MATLAB''s row-vector convention, where the line would read `PC_t - PC_m*R''`.'
 - id: ch3.eq47.reflection
   source: Eq. (47)
-  quantity: 'det R of R = V U^T as printed, least over the two valid SVDs of H for the Fig. 6.2 points
+  quantity: 'det R of R = V Uᵀ as printed, least over the two valid SVDs of H for the Fig. 6.2 points
     (thesis implies 1: ''Rotation matrix is calculated as R = VU^T'')'
   unit: '-'
   thesis: 1.0

@@ -72,7 +72,7 @@ claims:
     the damping for $M_p$ = 19.9 %. A rounding slip in the last digit; §4.2.1.1 repeats it as '.46'.
 - id: ch4.req.sigma_inner
   source: Eq. (58)
-  quantity: decay sigma = ln(1%)/t_s, velocity loop
+  quantity: decay σ = ln(1%)/t_s, velocity loop
   unit: 1/s
   thesis: 192
   ours: -191.882091083
@@ -97,7 +97,7 @@ claims:
   note: 375/4.
 - id: ch4.req.rise_outer
   source: Eq. (60)
-  quantity: position-loop rise time 1.8/omega_n
+  quantity: position-loop rise time 1.8/ω_n
   unit: ms
   thesis: 19.2
   ours: 19.2
@@ -119,7 +119,7 @@ claims:
   note: $t_r/0.2$ (see {claim}`ch4.req.settling_inner` for the '2 %' wording).
 - id: ch4.req.sigma_outer
   source: Eq. (63)
-  quantity: decay sigma = ln(1%)/t_s, position loop
+  quantity: decay σ = ln(1%)/t_s, position loop
   unit: 1/s
   thesis: -47.9
   ours: -47.9705227707
@@ -195,7 +195,7 @@ claims:
     -6.5625 by the neglected $B_T/J_t$ = 0.37.
 - id: ch4.plant.load_inertia
   source: §4.1.3, p. 34
-  quantity: M22/K_r^2, link 2 referred to the motor
+  quantity: M22/K_r², link 2 referred to the motor
   unit: kg*m^2
   thesis: 5.2091e-08
   ours: 5.20908670314e-08
@@ -206,7 +206,7 @@ claims:
   note: $M_{22}/K_r^2$ with the printed $M_{22}$ = 2.3918 × 10⁻³ kg·m².
 - id: ch4.plant.J_t
   source: §4.1.3, p. 34
-  quantity: total inertia J_t = J + M22/K_r^2
+  quantity: total inertia J_t = J + M22/K_r²
   unit: kg*m^2
   thesis: 7.709e-08
   ours: 7.70908670314e-08
@@ -219,7 +219,7 @@ claims:
     × 10⁻⁸ and the drive is 2.5 times faster (slow pole -16.75).
 - id: ch4.plant.eq87
   source: Eq. (87)
-  quantity: numerator, s and constant denominator coefficients of G_omega
+  quantity: numerator, s and constant denominator coefficients of G_ω
   unit: '-'
   thesis:
   - 9204000.0
@@ -281,7 +281,7 @@ claims:
     set gives -4.67, and with 252 tries a near value is expected by chance.'
 - id: ch4.plant.tau_m
   source: Eq. (90), p. 36
-  quantity: electromechanical time constant R_a J/k_m^2
+  quantity: electromechanical time constant R_a J/k_m²
   unit: s
   thesis: 2.6955
   ours: 0.161511734058
@@ -295,7 +295,7 @@ claims:
     is 1/6.5625 = 0.152 s.'
 - id: ch4.plant.tau_m_j_over_b
   source: Eq. (90), p. 36
-  quantity: the printed tau_m recomputed as J_t/B_T
+  quantity: the printed τ_m recomputed as J_t/B_T
   unit: s
   thesis: 2.6955
   ours: 2.69554565801
@@ -352,7 +352,7 @@ claims:
   note: 'DC gain of Eq. (87): $k_m/(K_r (B_T R_a + k_m^2))$ per volt.'
 - id: ch4.fig4_4.measured
   source: §4.1.3, Fig. 4.4
-  quantity: measured 5 V drive step responses (500-900 us sampling)
+  quantity: measured 5 V drive step responses (500-900 µs sampling)
   unit: rad/s
   thesis: null
   ours: null
@@ -391,7 +391,7 @@ claims:
   note: The slow pole of Eq. (87) (-6.5625); neglecting $L_a$ gives -6.56248.
 - id: ch4.inner.p_gain
   source: §4.2.1.1, Fig. 4.8
-  quantity: proportional velocity gain (ours - least gain meeting t_r <= 4.8 ms)
+  quantity: proportional velocity gain (ours - least gain meeting t_r ≤ 4.8 ms)
   unit: V*s/rad
   thesis: 35.9
   ours: 35.6169535999
@@ -503,7 +503,7 @@ claims:
   note: 'Not exactly zero: a lag leaves 1/(1 + 1100 × 1.9303) = 4.7 × 10⁻⁴.'
 - id: ch4.outer.eq97
   source: Eq. (97)
-  quantity: G_theta coefficients [b1, b0, a2, a1] of (b1 s + b0)/(s^3 + a2 s^2 + a1 s)
+  quantity: G_θ coefficients [b1, b0, a2, a1] of (b1 s + b0)/(s³ + a2 s² + a1 s)
   unit: '-'
   thesis:
   - 1393
@@ -579,7 +579,7 @@ claims:
   note: 'Type-1 loop (the integrator of Eq. (97)): DC gain exactly 1.'
 - id: ch4.digital.d1
   source: Eq. (99)
-  quantity: 'D_1 by ZOH at 800 us: gain, zero, pole'
+  quantity: 'D_1 by ZOH at 800 µs: gain, zero, pole'
   unit: '-'
   thesis:
   - 110
@@ -695,7 +695,7 @@ claims:
     way.'
 - id: ch4.req.sample_rate
   source: §4.1, p. 28
-  quantity: the sampling rate of the 800 us worst-case loop ('800[us] or 1.25[kHz]')
+  quantity: the sampling rate of the 800 µs worst-case loop ('800[us] or 1.25[kHz]')
   unit: kHz
   kind: number
   thesis: 1.25
@@ -719,7 +719,7 @@ claims:
   note: 0.45595 rounds to 0.46 at two digits (Eq. (57) prints 0.457, {claim}`ch4.req.zeta_inner`).
 - id: ch4.req.sigma_outer_text
   source: §4.2.1.2, p. 42
-  quantity: position-loop decay sigma = ln(1%)/t_s as restated in the outer-loop design
+  quantity: position-loop decay σ = ln(1%)/t_s as restated in the outer-loop design
   unit: 1/s
   kind: number
   thesis: 47.97
@@ -748,8 +748,8 @@ claims:
     gap is the one investigated at {claim}`appA.t51.omega_max`.
 - id: ch4.model.poles_real
   source: §4.1.3, p. 36
-  quantity: 'both roots of Eq. (88) are real and negative with the Eq. (87) numbers ((R_a J_t)^2 - 4 L_a
-    J_t k_m^2 > 0) (thesis implies 1: ''the two poles are real and negative'')'
+  quantity: 'both roots of Eq. (88) are real and negative with the Eq. (87) numbers ((R_a J_t)² - 4 L_a
+    J_t k_m² > 0) (thesis implies 1: ''the two poles are real and negative'')'
   unit: '-'
   kind: number
   thesis: 1
@@ -761,8 +761,8 @@ claims:
   note: The discriminant is positive by a factor of about 5 × 10⁴ (printed in the cell).
 - id: ch4.model.p1_approx
   source: §4.1.3, p. 36
-  quantity: 'the approximation p1 = -k_m^2/(R_a J_t), against the exact slow pole of Eq. (87) (thesis
-    implies -6.5624: ''the electro mechanical pole p1 = -k_m^2/(R_a J)'')'
+  quantity: 'the approximation p1 = -k_m²/(R_a J_t), against the exact slow pole of Eq. (87) (thesis implies
+    -6.5624: ''the electro mechanical pole p1 = -k_m^2/(R_a J)'')'
   unit: 1/s
   kind: number
   thesis: -6.5624
@@ -803,7 +803,7 @@ claims:
   note: 19.2 ms / 6 = 3.2 ms, Eq. (60) and the rule of §4.1 (the firmware's own period is {claim}`ch5.firmware.outer_period`).
 - id: ch4.digital.bode_match
   source: §4.2.2, Fig. 4.15
-  quantity: 'largest difference of the Bode magnitudes of D1 (ZOH, 800 us) and C1 up to the Nyquist frequency
+  quantity: 'largest difference of the Bode magnitudes of D1 (ZOH, 800 µs) and C1 up to the Nyquist frequency
     (thesis implies 0: ''The figure shows identical shapes for the continuous time and the discrete controller'')'
   unit: dB
   kind: upper-bound

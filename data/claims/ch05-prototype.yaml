@@ -71,7 +71,7 @@ claims:
 - id: ch5.firmware.tick_worst
   source: §4.1, p. 28; §5.3, p. 52
   quantity: worst-case duration of the control tick of all six joints (probe pin PB0 high) under continuous
-    randomised hostile serial traffic, against the 600~800 us latency the thesis gives for a joint controller's
+    randomised hostile serial traffic, against the 600~800 µs latency the thesis gives for a joint controller's
     main loop (two joints)
   unit: us
   kind: upper-bound

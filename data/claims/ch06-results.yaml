@@ -38,7 +38,7 @@ claims:
     run alone; it is now not-reproducible because the remaining explanation (another path) cannot be tested.'
 - id: ch6.fig6_7.position_error_discrete
   source: §6.4, Fig. 6.7
-  quantity: max |position error|, LSPB 0 -> 0.5 rad in 0.5 s, digital cascade (D1 at 800 us, D2 at 3.2
+  quantity: max |position error|, LSPB 0 → 0.5 rad in 0.5 s, digital cascade (D1 at 800 µs, D2 at 3.2
     ms) with velocity feed-forward
   unit: rad
   kind: upper-bound
@@ -122,8 +122,7 @@ claims:
     the digits of §6.4''s position bound 1.8 × 10⁻⁴ rad.'
 - id: ch6.fig6_8.measured
   source: §6.4, Fig. 6.8
-  quantity: the recorded position datasets M1..M6 of the joint actuator following the 1 deg -> 57 deg
-    LSPB
+  quantity: the recorded position datasets M1..M6 of the joint actuator following the 1 deg → 57 deg LSPB
   unit: rad
   thesis: null
   ours: null
@@ -135,7 +134,7 @@ claims:
     it with the Python simulation of the same loop.
 - id: ch6.fig6_8.position_error
   source: §6.4, p. 61; §7.2
-  quantity: max |set path - joint angle|, the 1 deg -> 57 deg LSPB in 1.024 s and a 0.5 s dwell, on the
+  quantity: max |set path - joint angle|, the 1 deg → 57 deg LSPB in 1.024 s and a 0.5 s dwell, on the
     firmware in the loop (simulated ATmega328P and drive model, mean link inertia)
   unit: rad
   kind: number
