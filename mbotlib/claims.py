@@ -58,6 +58,7 @@ import yaml
 from . import report
 from .data import DataError, data_dir, read_yaml_list
 from .report import brief
+from .units import unit_text
 
 STATUSES = ("reproduced", "deviates", "not-reproducible")
 #: How a status is shown: in ``Claim.summary()`` under each check, and in the tables.
@@ -153,7 +154,7 @@ class Claim:
 
     def summary(self) -> str:
         """The status first, then ours and the thesis's value, then what the claim is."""
-        unit = "" if self.unit in ("-", "") else f" {self.unit}"
+        unit = unit_text(self.unit)
         return (f"{MARKS.get(self.status, '?')} {self.status}: ours {self.shown(self.ours)}{unit}, "
                 f"thesis {brief(self.thesis)}{unit} — {self.id} [{self.source}] {self.quantity}")
 

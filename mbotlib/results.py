@@ -19,6 +19,7 @@ import yaml
 
 from .claims import Claim, _as_plain, _LedgerDumper, _parse, _verify, brief
 from .data import DataError, data_dir, read_yaml_list
+from .units import unit_text
 
 RESULTS_FILE = "results.yaml"  # in mbotlib.data.data_dir()
 #: A result's status, and the ledger status whose logic it follows.
@@ -35,7 +36,7 @@ class Result(Claim):
         return {v: k for k, v in RESULT_STATUSES.items()}.get(self.status, self.status)
 
     def summary(self) -> str:
-        unit = "" if self.unit in ("-", "") else f" {self.unit}"
+        unit = unit_text(self.unit)
         bound = "at most " if self.kind == "upper-bound" else ""
         return (f"{RESULT_MARKS.get(self.result_status, '?')} {self.id} [{self.source}] "
                 f"{self.quantity}: target {bound}{brief(self.thesis)}{unit}, ours "

@@ -8,6 +8,7 @@ where a printed unit is turned into SI.
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -75,3 +76,20 @@ def from_si(value: ArrayLike, unit: str) -> NDArray[np.float64] | float:
     """Convert an SI ``value`` to ``unit`` (the inverse of :func:`to_si`)."""
     out = np.asarray(value, dtype=float) / si_factor(unit)
     return float(out) if out.ndim == 0 else out
+
+
+_SUPERSCRIPTS = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+#: The ledger's ASCII unit notation and the symbols the book typesets instead.
+_UNIT_SYMBOLS = ((re.compile(r"\*"), "·"), (re.compile(r"\bohm\b"), "Ω"),
+                 (re.compile(r"\buH\b"), "µH"), (re.compile(r"\bus\b"), "µs"),
+                 (re.compile(r"\^(-?\d+)"), lambda m: m[1].translate(_SUPERSCRIPTS)))
+
+
+def unit_text(unit: str) -> str:
+    """A ledger unit as the book shows it after a value: ``" g·mm²"`` for ``g*mm^2``,
+    ``" rad/(V·s)"`` for ``rad/(V*s)``, and nothing for a dimensionless ``-``."""
+    if unit in ("-", ""):
+        return ""
+    for pattern, symbol in _UNIT_SYMBOLS:
+        unit = pattern.sub(symbol, unit)
+    return f" {unit}"

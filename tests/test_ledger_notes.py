@@ -11,7 +11,7 @@ import pytest
 from markdown_it import MarkdownIt
 from mdit_py_plugins.dollarmath import dollarmath_plugin
 
-from mbotlib import claims
+from mbotlib import claims, units
 from mbotlib.presentation import ledger_tables
 
 #: What ASCII math looks like outside ``$...$`` and backticks, and what to write instead.
@@ -73,7 +73,7 @@ def test_notes_parse_as_myst_math_and_keep_tables_intact() -> None:
 def test_units_are_shown_with_their_symbols() -> None:
     """The ledger writes units in ASCII (``g*mm^2``); the report and the errata show them
     typeset (a ``*`` pair would otherwise turn the text between two units into italics)."""
-    assert [ledger_tables.unit_text(u) for u in ("g*mm^2", "rad/(V*s^2)", "s^-1", "ohm", "us",
+    assert [units.unit_text(u) for u in ("g*mm^2", "rad/(V*s^2)", "s^-1", "ohm", "us",
                                                  "uH", "mN*m", "-")] == [
         " g·mm²", " rad/(V·s²)", " s⁻¹", " Ω", " µs", " µH", " mN·m", ""]
     numbers = [c for c in claims.load_ledger().values() if c.kind != "expression"]

@@ -4,7 +4,6 @@ of counts."""
 
 from __future__ import annotations
 
-import re
 from typing import Any
 
 from ..claims import (
@@ -22,6 +21,7 @@ from ..claims import (
 )
 from ..figures import Figure, figures
 from ..results import RESULT_MARKS, Result, load_results
+from ..units import unit_text
 from .tables import markdown_table
 
 #: The columns :func:`claims_table` can show: ``claim`` is the quantity over the id (in the
@@ -30,23 +30,6 @@ from .tables import markdown_table
 #: until it is opened, ``cause`` shows it in full.
 TABLE_COLUMNS = ("id", "source", "claim", "quantity", "thesis", "ours", "status", "evidence",
                  "note", "cause")
-
-
-_SUPERSCRIPTS = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
-#: The ledger's ASCII unit notation and the symbols the book typesets instead.
-_UNIT_SYMBOLS = ((re.compile(r"\*"), "·"), (re.compile(r"\bohm\b"), "Ω"),
-                 (re.compile(r"\buH\b"), "µH"), (re.compile(r"\bus\b"), "µs"),
-                 (re.compile(r"\^(-?\d+)"), lambda m: m[1].translate(_SUPERSCRIPTS)))
-
-
-def unit_text(unit: str) -> str:
-    """A ledger unit as the book shows it after a value: ``" g·mm²"`` for ``g*mm^2``,
-    ``" rad/(V·s)"`` for ``rad/(V*s)``, and nothing for a dimensionless ``-``."""
-    if unit in ("-", ""):
-        return ""
-    for pattern, symbol in _UNIT_SYMBOLS:
-        unit = pattern.sub(symbol, unit)
-    return f" {unit}"
 
 
 def _value(claim: Claim, value: Any) -> str:
