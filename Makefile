@@ -15,8 +15,8 @@ DEBIAN_PACKAGES := gcc-avr avr-libc arduino-core-avr simavr libsimavr-dev \
 
 .PHONY: book test lint debs venv kernels clean ledger notebooks bench firmware pdf lab
 
-# The notebooks run in parallel into the execution cache (cleared when mbotlib/, data/ or the
-# environment change), on the portable code paths of tools/portability.py, then the build reads
+# The notebooks run in parallel into the execution cache (cleared when mbotlib/, data/,
+# firmware/ or the environment change), on the portable code paths of tools/portability.py, then the build reads
 # it; its kernels draw figures inline, not Agg.
 book: venv
 	$(PY) tools/execute_book.py

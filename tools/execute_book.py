@@ -20,6 +20,7 @@ instead of running every notebook once more.
 
 from __future__ import annotations
 
+import fnmatch
 import hashlib
 import logging
 import os
@@ -35,8 +36,12 @@ from sphinx_external_toc.parsing import parse_toc_yaml
 
 ROOT = Path(__file__).resolve().parent.parent
 BUILD = ROOT / "_build"
-#: What the notebooks' outputs depend on besides their own code.
-INPUTS = ("mbotlib", "data", "requirements.txt", "pyproject.toml")
+#: What the notebooks' outputs depend on besides their own code (Chapters 5, 6, 8 and Appendix C
+#: build and run the firmware).
+INPUTS = ("mbotlib", "data", "firmware", "requirements.txt", "pyproject.toml")
+#: Files under INPUTS that are built or left behind, not sources (as .gitignore lists them).
+GENERATED = ("*/__pycache__/*", "firmware/build/*", "*.eep.bin", "firmware/crash-*",
+             "firmware/leak-*", "firmware/timeout-*", "firmware/oom-*")
 #: The kernels draw figures inline (the Makefile's MPLBACKEND=Agg would drop them).
 INLINE_FIGURES = {"MPLBACKEND": "module://matplotlib_inline.backend_inline"}
 
@@ -53,9 +58,10 @@ def inputs_hash(kernel_env: dict[str, str]) -> str:
         path = ROOT / name
         files = sorted(p for p in path.rglob("*") if p.is_file()) if path.is_dir() else [path]
         for file in files:
-            if "__pycache__" in file.parts:
+            name = file.relative_to(ROOT).as_posix()
+            if any(fnmatch.fnmatch(name, pattern) for pattern in GENERATED):
                 continue
-            digest.update(file.relative_to(ROOT).as_posix().encode() + b"\0")
+            digest.update(name.encode() + b"\0")
             digest.update(file.read_bytes() + b"\0")
     return digest.hexdigest()
 
@@ -86,7 +92,7 @@ def main() -> int:
     current = inputs_hash(kernel_env)
     if not stamp.is_file() or stamp.read_text().strip() != current:
         if cache_dir.exists() or (BUILD / ".doctrees").exists():
-            print("execute_book: mbotlib/, data/ or the environment changed: clearing the "
+            print("execute_book: mbotlib/, data/, firmware/ or the environment changed: clearing the "
                   "execution cache and the doctrees")
         shutil.rmtree(cache_dir, ignore_errors=True)
         shutil.rmtree(BUILD / ".doctrees", ignore_errors=True)
