@@ -92,8 +92,8 @@ def main() -> int:
     current = inputs_hash(kernel_env)
     if not stamp.is_file() or stamp.read_text().strip() != current:
         if cache_dir.exists() or (BUILD / ".doctrees").exists():
-            print("execute_book: mbotlib/, data/, firmware/ or the environment changed: clearing the "
-                  "execution cache and the doctrees")
+            print("execute_book: mbotlib/, data/, firmware/ or the environment changed: "
+                  "clearing the execution cache and the doctrees")
         shutil.rmtree(cache_dir, ignore_errors=True)
         shutil.rmtree(BUILD / ".doctrees", ignore_errors=True)
     cache_dir.parent.mkdir(parents=True, exist_ok=True)
