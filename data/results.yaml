@@ -79,12 +79,12 @@ results:
     abs: 0.01
   status: meets
   evidence: companion
-  note: '"No overshoot" (zeta = 1) held within the 1 % band the settling is measured in (Eq. (58)): an
-    overshoot smaller than that never leaves the band.'
+  note: '"No overshoot" (ζ = 1) held within the 1 % band the settling is measured in (Eq. (58)): an overshoot
+    smaller than that never leaves the band.'
 - id: r8.linear20.overshoot_outer
   source: §4.1, Eq. (62)
   quantity: position-loop overshoot of the redesign at the largest joint-2 inertia, k_m, friction and
-    inertia each at +-20 % (linear model)
+    inertia each at ±20 % (linear model)
   unit: '%'
   kind: upper-bound
   target: 0
@@ -95,7 +95,7 @@ results:
     abs: 0.01
   status: misses
   evidence: companion
-  note: At k_m x0.8 the velocity loop's gain K k_m drops, its rise time grows from 3.2 to 4.8 ms, and
+  note: At k_m ×0.8 the velocity loop's gain K k_m drops, its rise time grows from 3.2 to 4.8 ms, and
     the position loop around it at K_p 100 /s passes its target by 1.6 %, beyond the 1 % band of "no overshoot";
     the same case with K raised by 1/0.8 does not overshoot. Every other case stays within 0.1 %.
 - id: r8.g3.final_error_max
@@ -177,13 +177,13 @@ results:
     abs: 0.05
   status: misses
   evidence: companion
-  note: '"No overshoot" (zeta = 1) read as at most one sensor count. Arriving at the end of a profiled
-    move, a joint can pass its target by a little more than one count before it rests. Cause not found;
-    tried feed-forwards of 0.6 and 1.5 times the sliding friction, K_p 90 /s and K 14 V per rad/s, each
-    of which left a larger worst overshoot over the same steps.'
+  note: '"No overshoot" (ζ = 1) read as at most one sensor count. Arriving at the end of a profiled move,
+    a joint can pass its target by a little more than one count before it rests. Cause not found; tried
+    feed-forwards of 0.6 and 1.5 times the sliding friction, K_p 90 /s and K 14 V per rad/s, each of which
+    left a larger worst overshoot over the same steps.'
 - id: r8.sim20.settling_max
   source: §4.1, Eq. (61)
-  quantity: 'simulate_cascade, steps of 1-10 counts at the corners of friction, k_m and inertia at +-20
+  quantity: 'simulate_cascade, steps of 1-10 counts at the corners of friction, k_m and inertia at ±20
     %: longest settling into one count (redesign)'
   unit: ms
   kind: upper-bound
@@ -195,12 +195,12 @@ results:
     abs: 1.0
   status: misses
   evidence: companion
-  note: At friction x1.2 and k_m x0.8 the drive breaks away only at 1.5 V (95 mA x 1.2 / 0.8 through R_a);
+  note: At friction ×1.2 and k_m ×0.8 the drive breaks away only at 1.5 V (95 mA × 1.2 / 0.8 through R_a);
     the feed-forward with one count of error gives 1.04 V, so a one-count step waits for the integrator
     and settles just beyond 96 ms. Every other corner settles within 40 ms (the per-corner table).
 - id: r8.sim20.overshoot_max
   source: §4.1, Eq. (62)
-  quantity: 'simulate_cascade, steps of 1-10 counts at the corners of friction, k_m and inertia at +-20
+  quantity: 'simulate_cascade, steps of 1-10 counts at the corners of friction, k_m and inertia at ±20
     %: largest overshoot past the target (redesign)'
   unit: counts
   kind: upper-bound
@@ -212,7 +212,7 @@ results:
     abs: 0.05
   status: misses
   evidence: companion
-  note: 'The same corner (friction x1.2, k_m x0.8): the one-count step that waits for the integrator slips
+  note: 'The same corner (friction ×1.2, k_m ×0.8): the one-count step that waits for the integrator slips
     past the count nearest its target by a little more than one count.'
 - id: r8.fig6_8.position_error
   source: §6.4, Fig. 6.8 scenario

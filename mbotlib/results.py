@@ -36,10 +36,15 @@ class Result(Claim):
         return {v: k for k, v in RESULT_STATUSES.items()}.get(self.status, self.status)
 
     def summary(self) -> str:
+        """The mark, what is measured, its target with the tolerance it is held to, ours."""
         unit = unit_text(self.unit)
         bound = "at most " if self.kind == "upper-bound" else ""
+        tolerance = self.tolerance
+        within = ([f"{brief(tolerance['abs'])}{unit}"] if tolerance.get("abs") else []) + (
+            [f"{brief(100 * tolerance['rel'])} % of it"] if tolerance.get("rel") else [])
+        within_text = f" (within {' + '.join(within)})" if within else ""
         return (f"{RESULT_MARKS.get(self.result_status, '?')} {self.id} [{self.source}] "
-                f"{self.quantity}: target {bound}{brief(self.thesis)}{unit}, ours "
+                f"{self.quantity}: target {bound}{brief(self.thesis)}{unit}{within_text}, ours "
                 f"{brief(self.ours)}{unit} — {self.result_status}")
 
 

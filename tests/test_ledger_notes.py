@@ -11,7 +11,7 @@ import pytest
 from markdown_it import MarkdownIt
 from mdit_py_plugins.dollarmath import dollarmath_plugin
 
-from mbotlib import claims, units
+from mbotlib import claims, results, units
 from mbotlib.presentation import ledger_tables
 
 #: What ASCII math looks like outside ``$...$`` and backticks, and what to write instead.
@@ -90,12 +90,12 @@ QUANTITY_ASCII = {kind: ASCII_MATH[kind] for kind in (
     "e-notation (write × 10ⁿ)")}
 QUANTITY_ASCII["a Greek letter spelled out (write θ, τ, ω, ζ, σ)"] = \
     r"(?<![A-Za-z])(theta|tau|omega|zeta|sigma)"
-QUANTITY_ASCII["'x' as times (write ×)"] = r"\d x \d"
+QUANTITY_ASCII["'x' as times (write ×)"] = r"\d x \d|(?<![\w.])x\d"
 THESIS_QUOTE = re.compile(r"(?<![A-Za-z])'[^']*'(?![A-Za-z])")
 
 
 def test_quantity_ascii_finds_each_kind_and_spares_thesis_quotes() -> None:
-    bad = "±2pi/3 +-1, Px^2, t_r <= 4.8, 800 us, 3.1676e5, theta4, 40 x 40"
+    bad = "±2pi/3 +-1, Px^2, t_r <= 4.8, 800 us, 3.1676e5, theta4, 40 x 40, k_m x0.8"
     found = {kind for kind, pattern in QUANTITY_ASCII.items() if re.search(pattern, bad)}
     assert found == set(QUANTITY_ASCII)
     good = "±2π/3, Px², t_r ≤ 4.8, 800 µs, 3.1676 × 10⁵, θ4, 40 × 40 ('800[us] or R = VU^T')"
@@ -103,8 +103,11 @@ def test_quantity_ascii_finds_each_kind_and_spares_thesis_quotes() -> None:
     assert not [kind for kind, pattern in QUANTITY_ASCII.items() if re.search(pattern, prose)]
 
 
-@pytest.mark.parametrize("claim", list(claims.load_ledger().values()), ids=lambda c: c.id)
+@pytest.mark.parametrize("claim", [*claims.load_ledger().values(),
+                                   *results.load_results().values()], ids=lambda c: c.id)
 def test_quantities_have_no_ascii_math(claim: claims.Claim) -> None:
-    prose = THESIS_QUOTE.sub(" ", claim.quantity)
+    """The ledger's quantities, and the results' (whose notes are plain text too)."""
+    text = f"{claim.quantity} {claim.note}" if isinstance(claim, results.Result) else claim.quantity
+    prose = THESIS_QUOTE.sub(" ", text)
     found = [kind for kind, pattern in QUANTITY_ASCII.items() if re.search(pattern, prose)]
     assert not found, f"{claim.id}: {claim.quantity!r}: " + "; ".join(found)

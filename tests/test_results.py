@@ -42,3 +42,11 @@ def test_malformed_results_are_refused(tmp_path):
     bad.write_text("results: [\n")
     with pytest.raises(DataError, match="YAML"):
         load_results(bad)
+
+
+def test_the_summary_states_the_tolerance_a_target_is_held_to():
+    held = load_results()["r8.linear.overshoot_outer"]
+    assert held.tolerance["abs"] > 0
+    assert f"target at most 0 % (within {held.tolerance['abs']:g} %)" in held.summary()
+    exact = next(r for r in load_results().values() if not r.tolerance.get("abs"))
+    assert "within" not in exact.summary()
