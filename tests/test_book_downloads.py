@@ -14,6 +14,7 @@ import pytest
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "book" / "_ext"))
 
 from book_downloads import write_source_archive  # noqa: E402
+from sphinx.errors import ExtensionError  # noqa: E402
 
 
 def _files(archive: Path) -> dict[str, bytes]:
@@ -60,14 +61,31 @@ def test_a_checkout_gives_the_commit_and_names_uncommitted_changes(tree: Path,
     commit = _git(tree, "rev-parse", "--short=12", "HEAD")
     out = tmp_path / "out"
     name, holds = write_source_archive(tree, out)
-    assert (name, holds) == (f"mbot-book-{commit}.tar.gz", f"commit {commit}")
+    assert (name, holds) == (f"mbot-book-{commit}.tar.gz",
+                             f"commit {commit}, without untracked files")  # notes.txt
     prefix = f"mbot-book-{commit}/"
     assert set(_files(out / name)) == {prefix + n for n in ("Makefile", "data/a.yaml",
                                                             ".gitignore")}
     (tree / "data/a.yaml").write_text("a: 2\n")  # an uncommitted change to a tracked file
     name, holds = write_source_archive(tree, out)
     assert (name, holds) == (f"mbot-book-{commit}-modified.tar.gz",
-                             f"commit {commit} with uncommitted changes")
+                             f"commit {commit} with uncommitted changes, without untracked files")
     assert _files(out / name)[f"mbot-book-{commit}-modified/data/a.yaml"] == b"a: 2\n"
     assert [p.name for p in out.iterdir()] == [name], "the previous archive is replaced"
     assert _git(tree, "status", "--porcelain") == "M data/a.yaml\n?? notes.txt".strip()
+
+
+def test_a_directory_leaves_out_what_gitignore_ignores(tree: Path, tmp_path: Path) -> None:
+    (tree / ".gitignore").write_text("*.so\nsecrets/\n")
+    (tree / "mbotlib/_kernels.so").write_text("built")
+    (tree / "secrets").mkdir()
+    (tree / "secrets/token").write_text("x")
+    name, _ = write_source_archive(tree, tmp_path / "out")
+    assert set(_files(tmp_path / "out" / name)) == {
+        f"mbot-book-source/{n}" for n in ("Makefile", "data/a.yaml", "notes.txt", ".gitignore")}
+
+
+def test_a_directory_with_a_symbolic_link_is_refused(tree: Path, tmp_path: Path) -> None:
+    (tree / "data/elsewhere").symlink_to("/etc")
+    with pytest.raises(ExtensionError, match="symbolic link"):
+        write_source_archive(tree, tmp_path / "out")

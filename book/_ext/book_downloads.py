@@ -8,8 +8,9 @@
   was built from, written into the HTML output at ``_source/`` when the build starts, and
   names what it holds.  In a git checkout it is ``git archive`` of the commit (``mbot-book-
   <commit>.tar.gz``); uncommitted changes to tracked files are included (``git stash create``)
-  and the name and the link say so.  Outside a git checkout (an unpacked archive) it holds the
-  files of the directory, without the build, the virtual environment and caches.
+  and the name and the link say so, as they say when untracked files are left out.  Outside a
+  git checkout (an unpacked archive) it holds the files of the directory, without the build,
+  the virtual environment, caches and what ``.gitignore`` ignores; a symbolic link is an error.
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ from pathlib import Path
 from typing import Any
 
 import nbformat
+import pathspec
 from docutils import nodes
 from jupyter_cache import get_cache
 from sphinx.application import Sphinx
@@ -52,12 +54,25 @@ def _is_checkout(root: Path) -> bool:
 
 
 def _archive_files(root: Path, target: Path, prefix: str) -> None:
-    """A reproducible ``.tar.gz`` of the files under ``root`` (sorted, no owners or times)."""
+    """A reproducible ``.tar.gz`` of the files under ``root`` (sorted, no owners or times),
+    without what ``root/.gitignore`` ignores; a symbolic link is refused (it can point
+    anywhere on the building machine)."""
+    gitignore = root / ".gitignore"
+    ignored = pathspec.GitIgnoreSpec.from_lines(
+        gitignore.read_text().splitlines() if gitignore.is_file() else [])
     with tarfile.open(target, "w:gz", format=tarfile.PAX_FORMAT) as archive:
         for folder, dirs, files in os.walk(root):
-            dirs[:] = sorted(d for d in dirs if d not in NOT_SOURCE)
+            relative = Path(folder).relative_to(root)
+            dirs[:] = sorted(d for d in dirs if d not in NOT_SOURCE
+                             and not ignored.match_file(f"{(relative / d).as_posix()}/"))
+            for name in [*dirs, *files]:
+                if Path(folder, name).is_symlink():
+                    raise ExtensionError(f"{Path(folder, name)}: a symbolic link; the source "
+                                         "archive of a directory holds files only")
             for name in sorted(files):
                 path = Path(folder, name)
+                if ignored.match_file((relative / name).as_posix()):
+                    continue
                 info = archive.gettarinfo(str(path), prefix + path.relative_to(root).as_posix())
                 info.mtime, info.uid, info.gid, info.uname, info.gname = 0, 0, 0, "", ""
                 if info.isfile():
@@ -78,10 +93,12 @@ def write_source_archive(root: Path, out: Path) -> tuple[str, str]:
         return f"{name}.tar.gz", "the files this book was built from, not a git checkout"
     commit = _git(root, "rev-parse", "--short=12", "HEAD")
     changes = _git(root, "stash", "create")
+    untracked = _git(root, "ls-files", "--others", "--exclude-standard")
     name = f"mbot-book-{commit}" + ("-modified" if changes else "")
     _git(root, "archive", "--format=tar.gz", f"--prefix={name}/",
          "-o", str(out / f"{name}.tar.gz"), changes or "HEAD")
-    return f"{name}.tar.gz", f"commit {commit}" + (" with uncommitted changes" if changes else "")
+    return f"{name}.tar.gz", (f"commit {commit}" + (" with uncommitted changes" if changes else "")
+                              + (", without untracked files" if untracked else ""))
 
 
 def executed_notebook(app: Sphinx, docname: str) -> nbformat.NotebookNode:
