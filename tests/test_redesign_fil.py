@@ -4,12 +4,12 @@ whose inertia is drawn per joint over its workspace range.  Every joint settles 
 sensor count, with no limit cycle, and meets §4.1's position-loop requirement as Chapter 8
 reads it on the quantized plant (:func:`mbotlib.redesign.overshoot_and_settling`): settled into
 max(1 % of the step, 1 count) within t_s = 96 ms (Eq. (61)) of the end of the planned profile.
-"No overshoot" (zeta = 1, Eq. (62)), one count on this sensor, is a known miss (Chapter 8,
-r8.random.overshoot_max): the check holds the overshoot to KNOWN_OVERSHOOT_MISS, not to §4.1."""
+"No overshoot" (zeta = 1, Eq. (62)) is one count on this sensor (redesign.OVERSHOOT_LIMIT)."""
 
 import numpy as np
 import pytest
 
+from mbotlib import redesign
 from mbotlib.controller import fil
 
 PAIRS = 5
@@ -20,26 +20,32 @@ SMALL = 5
 SETTLING_LIMIT = 96e-3
 FINAL_ERROR_LIMIT = 1.0
 PEAK_TO_PEAK_LIMIT = 2.0
-#: §4.1's "no overshoot" (Eq. (62)) is one count (redesign.OVERSHOOT_LIMIT) and is missed: the
-#: worst of Chapter 8's 96 random joint steps passes the target by 1.31 counts (one step of the
-#: 96). The check holds the overshoot to that known miss with a little margin [counts].
-KNOWN_OVERSHOOT_MISS = 1.4
 
 
 CASES = [("pair", seed) for seed in range(PAIRS)] + [("small", 100 + s) for s in range(SMALL)]
 
 
 @pytest.mark.parametrize(("kind", "seed"), CASES)
-def test_random_step_settles_and_overshoots_within_the_recorded_miss_of_section_4_1(kind, seed):
-    """Settling, final error and peak-to-peak meet their targets; the overshoot stays within the
-    recorded miss of §4.1's no-overshoot requirement (KNOWN_OVERSHOOT_MISS)."""
+def test_random_step_settles_and_does_not_overshoot(kind, seed):
+    """Settling, final error, peak-to-peak and overshoot meet §4.1 and the targets."""
     start, target, drives = fil.random_step(kind, np.random.default_rng(seed))
     result = fil.step_settling(start, target, duration=fil.RANDOM_STEP_DURATION[kind], window=1.0,
                                drives=drives)
     assert np.abs(result.final_error).max() <= FINAL_ERROR_LIMIT, result.final_error
     assert result.peak_to_peak.max() <= PEAK_TO_PEAK_LIMIT, result.peak_to_peak
     assert np.all(result.settling_time <= SETTLING_LIMIT), result.settling_time
-    assert result.overshoot.max() <= KNOWN_OVERSHOOT_MISS, result.overshoot
+    assert result.overshoot.max() <= redesign.OVERSHOOT_LIMIT, result.overshoot
+
+
+def test_the_fastest_arrival_of_chapter_8_does_not_overshoot():
+    """Chapter 8's worst step at 15 rad/s² (the 8th octant pair of its seed 8: joint 5 over 82°,
+    the full profile) arrived faster than the position loop asks for and passed its target by
+    1.31 counts; the planner's 11 rad/s² brings it in within one count."""
+    rng = np.random.default_rng(8)
+    start, target, drives = [fil.random_step("pair", rng) for _ in range(8)][-1]
+    result = fil.step_settling(start, target, duration=fil.RANDOM_STEP_DURATION["pair"],
+                               window=1.0, drives=drives)
+    assert result.overshoot.max() <= redesign.OVERSHOOT_LIMIT, result.overshoot
 
 
 def test_thesis_controller_hunts_on_the_same_step():

@@ -374,9 +374,9 @@ def step_settlings(steps: Sequence[tuple[ArrayLike, ArrayLike, Sequence[Drive] |
 
 
 #: Simulated time for a :func:`random_step` of each kind [s]: the longest profiled move (90 deg at
-#: 3.5 rad/s and 15 rad/s^2: 0.68 s; small steps within 0.15 s), its settling, and the second of
+#: 3.5 rad/s and 11 rad/s^2: 0.77 s; small steps within 0.15 s), its settling, and the second of
 #: rest that the peak-to-peak is measured over.
-RANDOM_STEP_DURATION = {"pair": 1.8, "small": 1.3}
+RANDOM_STEP_DURATION = {"pair": 1.9, "small": 1.3}
 
 
 def random_step(kind: str, rng: np.random.Generator

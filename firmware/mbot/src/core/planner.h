@@ -19,11 +19,13 @@
 namespace mbot {
 namespace planner {
 
-// Profiled moves: 3.5 rad/s and 15 rad/s^2 (Table 5.1's top speed is 7.6 rad/s; the drive
+// Profiled moves: 3.5 rad/s and 11 rad/s^2 (Table 5.1's top speed is 7.6 rad/s; the drive
 // brakes at > 100 rad/s^2 at 5 V), in sub-counts per outer period (and per period squared).
+// At 15 rad/s^2 a joint reached the end of the ramp faster than the position loop asks for and,
+// blind inside the last count, passed its target by up to 1.31 counts; at 11, 0.70 (Chapter 8).
 // (Segment::accel holds at most 18.7 rad/s^2.)
 constexpr float kMoveSpeed = 3.5f * 3.2e-3f * 667544.2f;
-constexpr float kMoveAccel = 15.0f * 3.2e-3f * 3.2e-3f * 667544.2f;
+constexpr float kMoveAccel = 11.0f * 3.2e-3f * 3.2e-3f * 667544.2f;
 
 // G1..G4: the joints first .. first + count - 1 to targets [mdeg].
 Error move(State& s, const int32_t* targets_mdeg, uint8_t first, uint8_t count, Rejection& why);
