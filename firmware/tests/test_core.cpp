@@ -813,7 +813,8 @@ TEST(a_profiled_move_never_passes_its_target_and_stays_inside_the_limits) {
   }
   for (int j = 0; j < 6; ++j) CHECK_EQ(previous[j], aimed[j]);
   CHECK(top_speed <= planner::kMoveSpeed * 1.02);
-  CHECK(top_accel <= planner::kMoveAccel * 1.02);
+  // (+ 2 sub-counts: the reference is whole sub-counts, < 1 off in each of the two differences)
+  CHECK(top_accel <= planner::kMoveAccel * 1.02 + 2.0);
   std::printf("  profiled move: top speed %.2f rad/s, top acceleration %.1f rad/s^2\n",
               top_speed * kRadPerSubCount / 3.2e-3, top_accel * kRadPerSubCount / (3.2e-3 * 3.2e-3));
   CHECK(status_of(bench).find("<idle|") == std::string::npos);  // (the sensors read 0 here)
