@@ -178,9 +178,14 @@ results:
   status: misses
   evidence: companion
   note: '"No overshoot" (ζ = 1) read as at most one sensor count. Arriving at the end of a profiled move,
-    a joint can pass its target by a little more than one count before it rests. Cause not found; tried
-    feed-forwards of 0.6 and 1.5 times the sliding friction, K_p 90 /s and K 14 V per rad/s, each of which
-    left a larger worst overshoot over the same steps.'
+    a joint can pass its target by a little more than one count before it rests. Cause, traced on the
+    worst step (joint 5 over 82°): the joint leaves the end of the 15 rad/s² braking ramp 1.1–1.4 counts
+    behind at 0.14–0.18 rad/s, 3.4 times what the position loop asks for at that lag, and inside the last
+    count the loop sees nothing (velocity estimate, error and feed-forward sign 0), so it crosses into
+    the next count before it brakes. Ruled out by runs: stiction and dry friction (1.16 and 1.25 counts
+    without them), the feed-forward sign change (1.08 with it held), integrator wind-up (3.22 with it
+    cleared). Braking at 11 rad/s² gave 0.70 counts at most over the same steps; the planner keeps 15
+    rad/s².'
 - id: r8.sim20.settling_max
   source: §4.1, Eq. (61)
   quantity: 'simulate_cascade, steps of 1-10 counts at the corners of friction, k_m and inertia at ±20
