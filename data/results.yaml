@@ -104,7 +104,7 @@ results:
   unit: counts
   kind: upper-bound
   target: 1.0
-  ours: 0.61
+  ours: 0.58
   tolerance:
     abs: 0
   regression:
@@ -130,7 +130,7 @@ results:
   unit: counts
   kind: upper-bound
   target: 1.0
-  ours: 0.98
+  ours: 0.92
   tolerance:
     abs: 0
   regression:
@@ -157,7 +157,7 @@ results:
   unit: ms
   kind: upper-bound
   target: 96
-  ours: 24.8
+  ours: 22.4
   tolerance:
     abs: 0
   regression:
@@ -170,22 +170,17 @@ results:
   unit: counts
   kind: upper-bound
   target: 1.0
-  ours: 1.31
+  ours: 0.7
   tolerance:
     abs: 0
   regression:
     abs: 0.05
-  status: misses
+  status: meets
   evidence: companion
-  note: '"No overshoot" (ζ = 1) read as at most one sensor count. Arriving at the end of a profiled move,
-    a joint can pass its target by a little more than one count before it rests. Cause, traced on the
-    worst step (joint 5 over 82°): the joint leaves the end of the 15 rad/s² braking ramp 1.1–1.4 counts
-    behind at 0.14–0.18 rad/s, 3.4 times what the position loop asks for at that lag, and inside the last
-    count the loop sees nothing (velocity estimate, error and feed-forward sign 0), so it crosses into
-    the next count before it brakes. Ruled out by runs: stiction and dry friction (1.16 and 1.25 counts
-    without them), the feed-forward sign change (1.08 with it held), integrator wind-up (3.22 with it
-    cleared). Braking at 11 rad/s² gave 0.70 counts at most over the same steps; the planner keeps 15
-    rad/s².'
+  note: '"No overshoot" (ζ = 1) read as at most one sensor count. At 15 rad/s² braking the fastest arrivals
+    passed their target by up to 1.31 counts: the joint left the end of the ramp 3.4 times faster than
+    the position loop asks for at its lag, blind inside the last count (Chapter 8, "The braking rate");
+    the planner brakes at 11 rad/s².'
 - id: r8.sim20.settling_max
   source: §4.1, Eq. (61)
   quantity: 'simulate_cascade, steps of 1-10 counts at the corners of friction, k_m and inertia at ±20
@@ -239,7 +234,7 @@ results:
   unit: us
   kind: upper-bound
   target: 200
-  ours: 184.38
+  ours: 186.44
   tolerance:
     abs: 0
   regression:

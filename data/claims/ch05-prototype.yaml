@@ -76,7 +76,7 @@ claims:
   unit: us
   kind: upper-bound
   thesis: 800
-  ours: 198.812
+  ours: 198.438
   tolerance: {}
   status: reproduced
   evidence: companion
