@@ -36,8 +36,7 @@ pdf: venv
 # comparison checks those executions (tools/portability.py): the checked outputs must be the
 # same on any x86-64 machine.  The book step then builds from the execution cache.
 # Independent steps run side by side on the two cores (tools/together.sh): the environment and
-# lint beside the firmware; the unit tests, benchmarks and nbval beside the book's execution, its
-# build and the browser test (which waits on pages more than it computes).
+# lint beside the firmware, the unit tests, benchmarks and nbval beside the book's.
 NBVAL := $(PY) -m pytest -n 2 --dist loadfile --nbval-lax --nbval-current-env -p no:randomly
 STEP := @tools/step.sh
 TEST_START := $(shell date +%s)
@@ -58,9 +57,9 @@ test:
 	    'tools/step.sh 8/10 "portability: the book executed on the portable code paths, checked" \
 	        "$(PY) tools/portability.py" $(PY) tools/portability.py && \
 	     tools/step.sh 9/10 "book: build the HTML from the execution cache" "make book" \
-	        $(MAKE) --no-print-directory book && \
-	     tools/step.sh 10/10 "browser: every page in headless Chromium" \
-	        "$(PY) -m pytest -n 2 tests/browser" $(PY) -m pytest -n 2 tests/browser'
+	        $(MAKE) --no-print-directory book'
+	$(STEP) 10/10 "browser: every page in headless Chromium" "$(PY) -m pytest -n 2 tests/browser" \
+	    $(PY) -m pytest -n 2 tests/browser
 	@echo "make test: all 10 steps passed in $$(( $$(date +%s) - $(TEST_START) )) s"
 
 # ruff on the code and the notebooks, mypy on the package, tools and tests (pyproject.toml).
