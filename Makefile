@@ -86,11 +86,15 @@ debs:
 	    DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing; \
 	fi
 
+# uv (pinned in requirements.txt, installed by the venv's pip) installs the pinned packages: it
+# downloads them in parallel (the venv in about 25 s, against 95 s with pip) and compiles their
+# bytecode as pip does; --system-certs: the certificates pip is given are the system's.
+UV := $(VENV)/bin/uv pip install --python $(PY) --system-certs
 $(STAMP): requirements.txt pyproject.toml
 	python3 -m venv $(VENV)
-	$(VENV)/bin/pip install -q --upgrade pip
-	$(VENV)/bin/pip install --progress-bar off -r requirements.txt
-	$(VENV)/bin/pip install -q --no-deps --no-build-isolation -e .
+	$(VENV)/bin/pip install -q $$(grep '^uv==' requirements.txt)
+	$(UV) --compile-bytecode -r requirements.txt
+	$(UV) -q --no-deps --no-build-isolation -e .
 	touch $@
 
 # JupyterLab on the notebooks, with the venv's Python as their kernel (mbotlib importable, figures
@@ -107,7 +111,7 @@ lab: venv $(LAB_STAMP)
 	    $$([ "$$(id -u)" != 0 ] || echo --allow-root) $(LAB_ARGS)
 
 $(LAB_STAMP): requirements-lab.txt
-	$(VENV)/bin/pip install --progress-bar off -r requirements-lab.txt
+	$(UV) --compile-bytecode -r requirements-lab.txt
 	touch $@
 
 # Re-execute notebooks in place (keeps only the outputs nbval compares).
