@@ -4,6 +4,7 @@ is not a checkout gives its files without the build, the venv and caches."""
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 import tarfile
@@ -73,6 +74,20 @@ def test_a_checkout_gives_the_commit_and_names_uncommitted_changes(tree: Path,
     assert _files(out / name)[f"mbot-book-{commit}-modified/data/a.yaml"] == b"a: 2\n"
     assert [p.name for p in out.iterdir()] == [name], "the previous archive is replaced"
     assert _git(tree, "status", "--porcelain") == "M data/a.yaml\n?? notes.txt".strip()
+
+
+def test_a_file_touched_but_not_changed_is_the_commit(tree: Path, tmp_path: Path) -> None:
+    """A tracked file whose time changed and whose content did not (a rebuild that rewrote it,
+    an editor's save) leaves the index stale: `git stash create` alone then exits 1 and the
+    book build failed."""
+    _git(tree, "init", "-q")
+    _git(tree, "add", "Makefile", "data/a.yaml")
+    _git(tree, "commit", "-q", "-m", "first")
+    commit = _git(tree, "rev-parse", "--short=12", "HEAD")
+    os.utime(tree / "Makefile", (1e9, 1e9))
+    name, holds = write_source_archive(tree, tmp_path / "out")
+    assert (name, holds) == (f"mbot-book-{commit}.tar.gz",
+                             f"commit {commit}, without untracked files")
 
 
 def test_a_directory_leaves_out_what_gitignore_ignores(tree: Path, tmp_path: Path) -> None:

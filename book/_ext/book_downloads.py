@@ -92,6 +92,9 @@ def write_source_archive(root: Path, out: Path) -> tuple[str, str]:
         _archive_files(root, out / f"{name}.tar.gz", f"{name}/")
         return f"{name}.tar.gz", "the files this book was built from, not a git checkout"
     commit = _git(root, "rev-parse", "--short=12", "HEAD")
+    # A file whose time changed but not its content makes `stash create` fail until the
+    # index's file times are refreshed (as `git status` does).
+    _git(root, "update-index", "-q", "--refresh")
     changes = _git(root, "stash", "create")
     untracked = _git(root, "ls-files", "--others", "--exclude-standard")
     name = f"mbot-book-{commit}" + ("-modified" if changes else "")
