@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Iterator
 from typing import Any
 
 import numpy as np
@@ -126,10 +127,21 @@ class CheckFailed(AssertionError):
 
 
 def holds(statement: str, condition: Any, detail: Any = None) -> str:
-    """``"✓ statement"`` when ``condition`` (a bool, or an array that must be all true) holds;
-    otherwise raises :class:`CheckFailed` naming ``statement`` and ``detail`` (the values that
-    make it fail), so that a notebook stops at the check instead of printing a wrong result."""
-    if not bool(np.all(condition)):
+    """``"✓ statement"`` when ``condition`` (a bool, or a non-empty array of bools that must all
+    be true) holds; otherwise raises :class:`CheckFailed` naming ``statement`` and ``detail``
+    (the values that make it fail), so that a notebook stops at the check instead of printing a
+    wrong result.  An empty condition, a generator and a non-boolean value are refused: each
+    would hold without checking anything."""
+    if isinstance(condition, Iterator):
+        raise TypeError(f"{statement}: the condition is a generator or iterator, which would "
+                        "hold whatever it yields; pass a list or an array")
+    values = np.asarray(condition)
+    if values.dtype != bool:
+        raise TypeError(f"{statement}: the condition must be True/False or an array of them, "
+                        f"got {values.dtype} {values!r}")
+    if values.size == 0:
+        raise CheckFailed(f"nothing to check: {statement} (the condition is empty)")
+    if not bool(np.all(values)):
         raise CheckFailed(f"does not hold: {statement}"
                           + ("" if detail is None else f" ({detail})"))
     return f"✓ {statement}"

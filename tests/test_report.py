@@ -84,3 +84,14 @@ def test_holds_prints_the_statement_or_raises_naming_it() -> None:
         report.holds("a is positive", np.array([1.0, -1.0]) > 0, detail="a = -1")
     with pytest.raises(AssertionError, match="does not hold: empty is true$"):
         report.holds("empty is true", False)
+
+
+def test_holds_refuses_a_condition_that_would_hold_vacuously() -> None:
+    """An empty array is all true and a generator is a truthy object: either would pass any
+    statement unchecked."""
+    with pytest.raises(report.CheckFailed, match="nothing to check: every x is positive"):
+        report.holds("every x is positive", np.array([]) > 0)
+    with pytest.raises(TypeError, match="a generator or iterator"):
+        report.holds("every x is positive", (x > 0 for x in [-1.0]))
+    with pytest.raises(TypeError, match="True/False or an array of them"):
+        report.holds("every x is positive", [None])
