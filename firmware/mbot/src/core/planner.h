@@ -23,9 +23,10 @@ namespace planner {
 // brakes at > 100 rad/s^2 at 5 V), in sub-counts per outer period (and per period squared).
 // At 15 rad/s^2 a joint reached the end of the ramp faster than the position loop asks for and,
 // blind inside the last count, passed its target by up to 1.31 counts; at 11, 0.70 (Chapter 8).
-// (Segment::accel holds at most 18.7 rad/s^2.)
 constexpr float kMoveSpeed = 3.5f * 3.2e-3f * 667544.2f;
 constexpr float kMoveAccel = 11.0f * 3.2e-3f * 3.2e-3f * 667544.2f;
+static_assert(kMoveAccel * 256.0f <= 32767.0f,
+              "Segment::accel holds the acceleration in Q8 as int16: at most 18.7 rad/s^2");
 
 // G1..G4: the joints first .. first + count - 1 to targets [mdeg].
 Error move(State& s, const int32_t* targets_mdeg, uint8_t first, uint8_t count, Rejection& why);
