@@ -192,7 +192,7 @@ def rnea(q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, kin: MDHModel | None = Non
 def gravity_torque(q: ArrayLike, kin: MDHModel | None = None,
                    links: LinkInertia | None = None) -> Array:
     """``G(q)`` of Eq. (36) (§2.8.3): torques with zero velocity and acceleration."""
-    q = np.asarray(q, dtype=float)
+    q = joint_array(q)
     return rnea(q, np.zeros_like(q), np.zeros_like(q), kin, links)
 
 
@@ -200,7 +200,7 @@ def mass_matrix(q: ArrayLike, kin: MDHModel | None = None,
                 links: LinkInertia | None = None) -> Array:
     """Joint-space inertia ``M(q)`` of Eq. (36) (§2.8.4), ``(6, 6)`` or ``(N, 6, 6)``:
     column ``j`` is the gravity-free RNEA torque for ``q̈ = e_j``."""
-    q = np.asarray(q, dtype=float)
+    q = joint_array(q)
     batch = q.reshape(-1, 6)
     n = batch.shape[0]
     unit = np.broadcast_to(np.eye(6)[None], (n, 6, 6)).reshape(-1, 6)
@@ -231,7 +231,7 @@ def mean_joint_inertia(joint: int, points_per_axis: int = 8, kin: MDHModel | Non
 def coriolis_torque(q: ArrayLike, qd: ArrayLike, kin: MDHModel | None = None,
                     links: LinkInertia | None = None) -> Array:
     """``C(q, q̇) q̇`` of Eq. (36): the gravity-free RNEA torque with zero acceleration."""
-    q = np.asarray(q, dtype=float)
+    q = joint_array(q)
     return rnea(q, qd, np.zeros_like(q), kin, links, gravity=False)
 
 

@@ -24,6 +24,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _components as _c
+from ._arrays import float_array
 from ._components import Component, Vec
 from .data import load_table, scalar
 from .transforms import rot_x, rp_to_trans, trans_inv, wrap_angle
@@ -104,7 +105,7 @@ def mbot() -> MDHModel:
 
 def link_transform(alpha: float, a: float, d: float, theta: ArrayLike) -> Array:
     """The MDH link transform ``{}^{i-1}T_i`` of Eq. (2), batched over ``theta``."""
-    theta = np.asarray(theta, dtype=float)
+    theta = float_array(theta, "theta")
     ct, st = np.cos(theta), np.sin(theta)
     ca, sa = math.cos(alpha), math.sin(alpha)
     out = np.zeros(theta.shape + (4, 4))
@@ -121,12 +122,10 @@ def joint_vectors(q: ArrayLike, name: str = "q") -> tuple[Array, tuple[int, ...]
     Raises ``TypeError`` for values that are not numbers (numeric strings included) and
     ``ValueError`` for another shape, NaN or inf.
     """
-    q = np.asarray(q)
-    if q.dtype.kind not in "iuf":
-        raise TypeError(f"{name} must hold numbers, got {q.dtype} values")
+    q = float_array(q, name)
     if q.shape[-1:] != (N_JOINTS,):
         raise ValueError(f"{name} must have shape (6,) or (N, 6), got {q.shape}")
-    batch = q.reshape(-1, N_JOINTS).astype(float, copy=False)
+    batch = q.reshape(-1, N_JOINTS)
     if not np.isfinite(batch).all():
         raise ValueError(f"{name} contains NaN or inf")
     return batch, q.shape[:-1]
@@ -346,7 +345,7 @@ def within_limits(q: ArrayLike, model: MDHModel | None = None,
                   atol: float = 1e-9) -> NDArray[np.bool_]:
     """Whether each joint vector lies within the model's joint limits (NaN counts as not)."""
     model = model or mbot()
-    q = np.asarray(q, dtype=float)
+    q = float_array(q, "q")
     return np.all((q >= model.lower - atol) & (q <= model.upper + atol), axis=-1)
 
 
@@ -361,11 +360,11 @@ def nearest_solution(solutions: ArrayLike, q_ref: ArrayLike, model: MDHModel | N
     for them with ``allow_missing=True``.
     """
     model = model or mbot()
-    solutions = np.asarray(solutions, dtype=float)
+    solutions = float_array(solutions, "solutions")
     if solutions.shape[-2:] != (N_BRANCHES, N_JOINTS):
         raise ValueError(f"solutions must have shape (8, 6) or (N, 8, 6), got {solutions.shape}")
     batch = solutions.reshape(-1, N_BRANCHES, N_JOINTS)
-    q_ref = np.broadcast_to(np.asarray(q_ref, dtype=float), (batch.shape[0], N_JOINTS))
+    q_ref = np.broadcast_to(float_array(q_ref, "q_ref"), (batch.shape[0], N_JOINTS))
     usable = np.all(np.isfinite(batch), axis=-1)
     if limits:
         usable &= within_limits(batch, model)

@@ -16,6 +16,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.interpolate import CubicSpline
 
+from ._arrays import float_array
+
 Array = NDArray[np.float64]
 
 
@@ -34,7 +36,7 @@ class Trajectory:
 
 
 def _times(t: ArrayLike, start: float, end: float) -> Array:
-    t = np.asarray(t, dtype=float)
+    t = float_array(t, "t")
     if t.ndim != 1 or t.size == 0 or not np.all(np.isfinite(t)):
         raise TrajectoryError("t must be a non-empty 1-D array of finite times")
     span = 1e-12 * max(1.0, abs(end))
@@ -51,7 +53,7 @@ def _duration(tf: float) -> float:
 
 
 def _joints(*values: ArrayLike) -> list[Array]:
-    arrays = [np.atleast_1d(np.asarray(v, dtype=float)) for v in values]
+    arrays = [np.atleast_1d(float_array(v, "joint values")) for v in values]
     shape = np.broadcast_shapes(*(a.shape for a in arrays))
     if len(shape) != 1:
         raise TrajectoryError(f"joint values must be scalars or 1-D, got shape {shape}")
@@ -131,8 +133,8 @@ def via_points(times: ArrayLike, positions: ArrayLike, t: ArrayLike, *,
     :func:`via_point_velocities`.  With ``continuous_acceleration`` the via velocities are
     instead chosen so that acceleration is continuous too (a clamped cubic spline).
     """
-    times = np.asarray(times, dtype=float)
-    positions = np.asarray(positions, dtype=float)
+    times = float_array(times, "times")
+    positions = float_array(positions, "positions")
     if positions.ndim == 1:
         positions = positions[:, None]
     if times.ndim != 1 or times.size < 2 or positions.shape[0] != times.size:
@@ -143,7 +145,7 @@ def via_points(times: ArrayLike, positions: ArrayLike, t: ArrayLike, *,
         raise TrajectoryError("via points must be finite")
     t = _times(t, times[0], times[-1])
     joints = positions.shape[1]
-    v0, vf = (np.broadcast_to(np.asarray(v, dtype=float), (joints,)) for v in
+    v0, vf = (np.broadcast_to(float_array(v, "velocities"), (joints,)) for v in
               (start_velocity, end_velocity))
     if continuous_acceleration:
         spline = CubicSpline(times, positions, bc_type=((1, v0), (1, vf)), axis=0)
@@ -179,7 +181,7 @@ def lspb(theta0: ArrayLike, thetaf: ArrayLike, tf: float, t: ArrayLike,
     if velocity is None:
         speed = 1.5 * distance / tf
     else:
-        speed = np.broadcast_to(np.abs(np.asarray(velocity, dtype=float)), delta.shape).copy()
+        speed = np.broadcast_to(np.abs(float_array(velocity, "velocity")), delta.shape).copy()
     moving = distance > 0
     if np.any(moving & (speed <= distance / tf)):
         raise TrajectoryError("cruise velocity too low: it must exceed |θf − θ0| / tf = "

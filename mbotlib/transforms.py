@@ -5,6 +5,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ._arrays import float_array
+
 Array = NDArray[np.float64]
 
 
@@ -24,7 +26,7 @@ def rot_z(angle: ArrayLike) -> Array:
 
 
 def _rot(angle: ArrayLike, axis: int) -> Array:
-    angle = np.asarray(angle, dtype=float)
+    angle = float_array(angle, "angle")
     c, s = np.cos(angle), np.sin(angle)
     out = np.zeros(angle.shape + (3, 3))
     i, j = [(1, 2), (2, 0), (0, 1)][axis]
@@ -38,8 +40,8 @@ def _rot(angle: ArrayLike, axis: int) -> Array:
 
 def rp_to_trans(rotation: ArrayLike, position: ArrayLike) -> Array:
     """The transform ``[[R, p], [0, 1]]`` (Eq. (50) layout), batched."""
-    rotation = np.asarray(rotation, dtype=float)
-    position = np.asarray(position, dtype=float)
+    rotation = float_array(rotation, "rotation")
+    position = float_array(position, "position")
     shape = np.broadcast_shapes(rotation.shape[:-2], position.shape[:-1])
     out = np.zeros(shape + (4, 4))
     out[..., :3, :3] = rotation
@@ -50,7 +52,7 @@ def rp_to_trans(rotation: ArrayLike, position: ArrayLike) -> Array:
 
 def trans_inv(transform: ArrayLike) -> Array:
     """Inverse of a rigid transform, ``[[Rᵀ, -Rᵀp], [0, 1]]``, batched."""
-    transform = np.asarray(transform, dtype=float)
+    transform = float_array(transform, "transform")
     rotation_t = np.swapaxes(transform[..., :3, :3], -1, -2)
     position = -np.einsum("...ij,...j->...i", rotation_t, transform[..., :3, 3])
     return rp_to_trans(rotation_t, position)
@@ -64,7 +66,7 @@ def is_rigid_transform(transform: ArrayLike, atol: float = 1e-9) -> NDArray[np.b
     plain floats and answers a ``bool``; a batch ``(..., 4, 4)`` is checked on arrays.
     """
     if type(transform) is not list:
-        transform = np.asarray(transform, dtype=float)
+        transform = float_array(transform, "transform")
         if transform.shape != (4, 4):
             return _rigid(np.moveaxis(transform, (-2, -1), (0, 1)), atol,
                           lambda r: np.maximum.reduce([np.abs(x) for x in r]))
@@ -94,7 +96,7 @@ def _rigid(m, atol: float, largest) -> NDArray[np.bool_] | bool:  # noqa: ANN001
 
 def wrap_angle(angle: ArrayLike) -> Array:
     """Wrap angles to ``(-pi, pi]``."""
-    angle = np.asarray(angle, dtype=float)
+    angle = float_array(angle, "angle")
     wrapped = np.remainder(angle + np.pi, 2.0 * np.pi) - np.pi
     return np.where(wrapped == -np.pi, np.pi, wrapped)
 
@@ -102,8 +104,8 @@ def wrap_angle(angle: ArrayLike) -> Array:
 def transform_points(transform: ArrayLike, points: ArrayLike) -> Array:
     """Points ``(3,)`` or ``(..., N, 3)`` mapped by ``(..., 4, 4)`` transforms, ``R p + t``
     (Eq. (51) without the homogeneous coordinate)."""
-    transform = np.asarray(transform, dtype=float)
-    points = np.asarray(points, dtype=float)
+    transform = float_array(transform, "transform")
+    points = float_array(points, "points")
     if points.ndim == 1:
         return transform_points(transform, points[None])[..., 0, :]
     return (np.einsum("...ij,...nj->...ni", transform[..., :3, :3], points)

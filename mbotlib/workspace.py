@@ -10,6 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ._arrays import float_array
 from .kinematics import MDHModel, UnreachableError, check_ik_structure, fkine, mbot
 from .transforms import wrap_angle
 
@@ -66,7 +67,7 @@ def wrist_ikine(points: ArrayLike, model: MDHModel | None = None, *,
     one leaves the limits or does not exist; ``q5`` and ``q6`` are free.
     """
     model = model or mbot()
-    points = np.asarray(points, dtype=float)
+    points = float_array(points, "points")
     flat = points.reshape(-1, 3)
     out = np.full((flat.shape[0], 2, samples, 4), np.nan)
     candidates, q4, q3, roots = _wrist_solutions(flat, model, samples)
@@ -80,7 +81,7 @@ def wrist_position_reachable(points: ArrayLike, model: MDHModel | None = None, *
                              samples: int = 361) -> NDArray[np.bool_]:
     """Whether each wrist position ``(..., 3)`` [m] has a :func:`wrist_ikine` solution."""
     model = model or mbot()
-    points = np.asarray(points, dtype=float)
+    points = float_array(points, "points")
     flat = points.reshape(-1, 3)
     candidates, _, _, roots = _wrist_solutions(flat, model, samples)
     reachable = np.zeros(flat.shape[0], dtype=bool)
@@ -93,7 +94,7 @@ def nearest_wrist_solution(point: ArrayLike, q_ref: ArrayLike, model: MDHModel |
     """The joint vector nearest ``q_ref`` (wrapped joint-space distance) that puts the wrist
     at ``point`` [m] within the limits: ``q1..q4`` from :func:`wrist_ikine`, ``q5, q6`` kept
     from ``q_ref``.  Raises :class:`~mbotlib.kinematics.UnreachableError` if there is none."""
-    q_ref = np.asarray(q_ref, dtype=float)
+    q_ref = float_array(q_ref, "q_ref")
     solutions = wrist_ikine(point, model, samples=samples)
     distance = np.linalg.norm(wrap_angle(solutions - q_ref[:4]), axis=-1)
     if np.isnan(distance).all():
