@@ -9,9 +9,10 @@ namespace mbot {
 
 // The joint controller's gains come from the design (mbotlib.redesign), generated into
 // controller_gains.h with their fixed-point scaling: by default the redesign for the corrected
-// plant (Chapter 8: a PI velocity loop on the unfiltered 4-sample mean, a proportional position
-// loop); built with MBOT_CONTROLLER_THESIS (make CONTROLLER=thesis), the thesis's D1/D2 of
-// Eq. (101)-(102), u[k] = 110 (e[k] - 0.9521 e[k-1]) + 0.9952 u[k-1] and u[k] = 112.26 e[k].
+// plant (Chapter 8: a PI velocity loop on the mean of two unfiltered first differences, a
+// proportional position loop); built with MBOT_CONTROLLER_THESIS (make CONTROLLER=thesis),
+// the thesis's D1/D2 of Eq. (101)-(102), u[k] = 110 (e[k] - 0.9521 e[k-1]) + 0.9952 u[k-1]
+// and u[k] = 112.26 e[k].
 // Velocity loop: e = joint velocity error [rad/s] -> u = armature voltage command [V]; position
 // loop: e = joint position error [rad] -> u = velocity reference [rad/s].
 constexpr uint32_t kInnerPeriodUs = 800;  // T_sv, Eq. (52)
