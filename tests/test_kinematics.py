@@ -33,7 +33,7 @@ def test_fk_and_jacobian_match_pinocchio():
 
 
 def test_fk_matches_robotics_toolbox_revolute_mdh():
-    rtb = pytest.importorskip("roboticstoolbox")
+    import roboticstoolbox as rtb  # pinned in requirements.txt; imported here: it is slow to load
     m = kinematics.mbot()
     robot = rtb.DHRobot([rtb.RevoluteMDH(alpha=m.alpha[i], a=m.a[i], d=m.d[i], offset=m.offset[i])
                          for i in range(6)])
