@@ -95,9 +95,9 @@ results:
     abs: 0.01
   status: misses
   evidence: companion
-  note: At k_m ×0.8 the velocity loop's gain K k_m drops, its rise time grows from 3.2 to 4.8 ms, and
-    the position loop around it at K_p 100 /s passes its target by 1.6 %, beyond the 1 % band of "no overshoot";
-    the same case with K raised by 1/0.8 does not overshoot. Every other case stays within 0.1 %.
+  note: At $k_m$ ×0.8 the velocity loop's gain $K k_m$ drops, its rise time grows from 3.2 to 4.8 ms, and
+    the position loop around it at $K_p$ = 100 s⁻¹ passes its target by 1.6 %, beyond the 1 % band of "no overshoot";
+    the same case with $K$ raised by 1/0.8 does not overshoot. Every other case stays within 0.1 %.
 - id: r8.g3.final_error_max
   source: Chapter 8, firmware in the loop
   quantity: 'G3 step of all joints from zero, 4 s: largest final error (redesign)'
@@ -195,7 +195,7 @@ results:
     abs: 1.0
   status: misses
   evidence: companion
-  note: At friction ×1.2 and k_m ×0.8 the drive breaks away only at 1.5 V (95 mA × 1.2 / 0.8 through R_a);
+  note: At friction ×1.2 and $k_m$ ×0.8 the drive breaks away only at 1.5 V (95 mA × 1.2 / 0.8 through $R_a$);
     the feed-forward with one count of error gives 1.04 V, so a one-count step waits for the integrator
     and settles just beyond 96 ms. Every other corner settles within 40 ms (the per-corner table).
 - id: r8.sim20.overshoot_max
@@ -212,7 +212,7 @@ results:
     abs: 0.05
   status: misses
   evidence: companion
-  note: 'The same corner (friction ×1.2, k_m ×0.8): the one-count step that waits for the integrator slips
+  note: 'The same corner (friction ×1.2, $k_m$ ×0.8): the one-count step that waits for the integrator slips
     past the count nearest its target by a little more than one count.'
 - id: r8.fig6_8.position_error
   source: §6.4, Fig. 6.8 scenario

@@ -153,10 +153,10 @@ class Claim:
         return report.number(value, step=report.tolerance_step(self.thesis, self.tolerance))
 
     def summary(self) -> str:
-        """The status first, then ours and the thesis's value, then what the claim is."""
-        unit = unit_text(self.unit)
-        return (f"{MARKS.get(self.status, '?')} {self.status}: ours {self.shown(self.ours)}{unit}, "
-                f"thesis {brief(self.thesis)}{unit} — {self.id} [{self.source}] {self.quantity}")
+        """The status first, then ours and the thesis's value, then what the claim is
+        (:func:`.report.status_line`)."""
+        return report.status_line(f"{MARKS.get(self.status, '?')} {self.status}", self,
+                                  f"thesis {brief(self.thesis)}{unit_text(self.unit)}")
 
 
 def _close(kind: str, ours: Any, thesis: Any, tolerance: dict[str, float]) -> bool:

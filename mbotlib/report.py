@@ -33,6 +33,8 @@ from typing import Any
 
 import numpy as np
 
+from .units import unit_text
+
 #: The mantissa of a formatted number (sign, digits and point; no exponent, no padding).
 _MANTISSA = re.compile(r"[-+]?[\d.]+")
 #: Numbers from 1e-4 up to 1e6 are printed in fixed point, others in scientific notation.
@@ -145,6 +147,15 @@ def holds(statement: str, condition: Any, detail: Any = None) -> str:
         raise CheckFailed(f"does not hold: {statement}"
                           + ("" if detail is None else f" ({detail})"))
     return f"✓ {statement}"
+
+
+def status_line(label: str, entry: Any, reference: str) -> str:
+    """The line a check prints (:meth:`mbotlib.claims.Claim.summary`, and a result's): the
+    status ``label`` first, then ``entry``'s value at the digits it shows and what it is held
+    against (``reference``), then what was checked, the part that may wrap:
+    ``"✓ reproduced: ours 10.02 mm, thesis 10 mm — <id> [<source>] <quantity>"``."""
+    return (f"{label}: ours {entry.shown(entry.ours)}{unit_text(entry.unit)}, {reference} — "
+            f"{entry.id} [{entry.source}] {entry.quantity}")
 
 
 def printed_step(value: float) -> float:

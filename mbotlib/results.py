@@ -17,6 +17,7 @@ from typing import Any
 
 import yaml
 
+from . import report
 from .claims import Claim, _as_plain, _LedgerDumper, _parse, _verify, brief
 from .data import DataError, data_dir, read_yaml_list
 from .units import unit_text
@@ -35,17 +36,29 @@ class Result(Claim):
     def result_status(self) -> str:
         return {v: k for k, v in RESULT_STATUSES.items()}.get(self.status, self.status)
 
-    def summary(self) -> str:
-        """The mark, what is measured, its target with the tolerance it is held to, ours."""
+    def label(self) -> str:
+        """The status as the summary leads with it: ``"✓ meets"`` or ``"✗ misses"``."""
+        return f"{RESULT_MARKS.get(self.result_status, '?')} {self.result_status}"
+
+    def target(self, at_most: str = "at most ") -> str:
+        """The target with the tolerance it is held to: ``"at most 0 % (within 1 %)"``
+        (``at_most`` is how an upper bound is written, ``"≤ "`` in a table)."""
         unit = unit_text(self.unit)
-        bound = "at most " if self.kind == "upper-bound" else ""
+        bound = at_most if self.kind == "upper-bound" else ""
         tolerance = self.tolerance
         within = ([f"{brief(tolerance['abs'])}{unit}"] if tolerance.get("abs") else []) + (
             [f"{brief(100 * tolerance['rel'])} % of it"] if tolerance.get("rel") else [])
         within_text = f" (within {' + '.join(within)})" if within else ""
-        return (f"{RESULT_MARKS.get(self.result_status, '?')} {self.id} [{self.source}] "
-                f"{self.quantity}: target {bound}{brief(self.thesis)}{unit}{within_text}, ours "
-                f"{brief(self.ours)}{unit} — {self.result_status}")
+        return f"{bound}{brief(self.thesis)}{unit}{within_text}"
+
+    def summary(self) -> str:
+        """The ledger's line (:func:`.report.status_line`): the status first, then ours and the
+        target with its tolerance, then what the result is."""
+        return report.status_line(self.label(), self, f"target {self.target()}")
+
+    def shown(self, value: Any) -> str:
+        """``value`` as recorded: the checking cell rounds it to the digits it means."""
+        return brief(value)
 
 
 def _result_entry(entry: dict[str, Any], path: Path) -> dict[str, Any]:

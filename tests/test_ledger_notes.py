@@ -52,7 +52,11 @@ def test_ascii_math_finds_each_kind_and_spares_math_and_code() -> None:
     assert ascii_math(good) == []
 
 
-@pytest.mark.parametrize("claim", list(claims.load_ledger().values()), ids=lambda c: c.id)
+#: Every entry whose note the book shows typeset: the ledger's, and the results' (the report).
+NOTED = [*claims.load_ledger().values(), *results.load_results().values()]
+
+
+@pytest.mark.parametrize("claim", NOTED, ids=lambda c: c.id)
 def test_notes_have_no_ascii_math(claim: claims.Claim) -> None:
     found = ascii_math(claim.note)
     assert not found, f"{claim.id}: " + "; ".join(found)
@@ -63,7 +67,7 @@ def test_notes_parse_as_myst_math_and_keep_tables_intact() -> None:
     a formula, and nothing is emphasised by a stray ``*``; a ``|`` inside math would split the
     report's table cell (write \\lVert x \\rVert)."""
     parser = MarkdownIt("commonmark").enable("table").use(dollarmath_plugin)
-    for claim in claims.load_ledger().values():
+    for claim in NOTED:
         inline = [child for token in parser.parse(claim.note) for child in token.children or []]
         assert not [t.content for t in inline if t.type == "text" and "$" in t.content], claim.id
         assert not [t for t in inline if t.type in ("em_open", "strong_open")], claim.id
@@ -106,8 +110,7 @@ def test_quantity_ascii_finds_each_kind_and_spares_thesis_quotes() -> None:
 @pytest.mark.parametrize("claim", [*claims.load_ledger().values(),
                                    *results.load_results().values()], ids=lambda c: c.id)
 def test_quantities_have_no_ascii_math(claim: claims.Claim) -> None:
-    """The ledger's quantities, and the results' (whose notes are plain text too)."""
-    text = f"{claim.quantity} {claim.note}" if isinstance(claim, results.Result) else claim.quantity
-    prose = THESIS_QUOTE.sub(" ", text)
+    """The ledger's quantities, and the results'."""
+    prose = THESIS_QUOTE.sub(" ", claim.quantity)
     found = [kind for kind, pattern in QUANTITY_ASCII.items() if re.search(pattern, prose)]
     assert not found, f"{claim.id}: {claim.quantity!r}: " + "; ".join(found)

@@ -1,5 +1,6 @@
 """data/results.yaml: our own system's results (beyond the thesis), with the ledger's mechanism."""
 
+import sys
 from pathlib import Path
 
 import pytest
@@ -17,7 +18,7 @@ def test_results_are_consistent_and_all_checked():
                 "ch08_controller_redesign.ipynb").read_text(encoding="utf-8")
     # checked literally, or in a loop over f"<prefix>.{key}"
     assert all(rid in notebook or rid.rsplit(".", 1)[0] + ".{" in notebook for rid in results)
-    assert "| `r8.fig6_8.position_error` |" in ledger_tables.results_table(results)
+    assert "{claim}`r8.fig6_8.position_error` · §6.4" in ledger_tables.results_table(results)
 
 
 def test_a_regression_fails():
@@ -50,3 +51,50 @@ def test_the_summary_states_the_tolerance_a_target_is_held_to():
     assert f"target at most 0 % (within {held.tolerance['abs']:g} %)" in held.summary()
     exact = next(r for r in load_results().values() if not r.tolerance.get("abs"))
     assert "within" not in exact.summary()
+
+
+def _row(table: str, result_id: str) -> str:
+    return next(line for line in table.splitlines() if f"`{result_id}`" in line)
+
+
+def test_the_report_links_each_result_to_the_cell_that_checks_it():
+    """The report's result ids are ``{claim}`` links, as the ledger's are, and the book's
+    extension makes the cells that call ``check_result`` their targets (or, for a result checked
+    in a loop, links to the notebook)."""
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "book" / "_ext"))
+    import thesis_numbers
+
+    table = ledger_tables.results_table(load_results())
+    assert all(f"{{claim}}`{rid}`" in table for rid in load_results())
+    source = ('print(check_result("r8.tick.worst", x).summary())\n'
+              'check_result(\n    "r8.g3.final_error_max", y)\nclaims.check("ch2.ik.eq10", z)')
+    assert [m["id"] for m in thesis_numbers.CHECK.finditer(source)] == [
+        "r8.tick.worst", "r8.g3.final_error_max", "ch2.ik.eq10"]
+    notebooks = thesis_numbers._claim_notebooks()
+    assert {notebooks.get(rid) for rid in load_results()} == {
+        "notebooks/ch08_controller_redesign"}
+    assert not set(load_results()) & set(claims.load_ledger()), "one namespace of ids"
+
+
+def test_the_report_folds_each_note_as_the_ledger_does():
+    results = load_results()
+    table = ledger_tables.results_table(results)
+    assert table.splitlines()[0] == "| status | result | target | ours | note |"
+    for rid in ("r8.linear20.overshoot_outer", "r8.sim20.settling_max", "r8.sim20.overshoot_max"):
+        assert results[rid].note and ledger_tables._folded(results[rid].note) in _row(table, rid)
+    assert "<details>" not in _row(table, "r8.tick.worst")  # no note, nothing to open
+
+
+def test_the_report_shows_the_tolerance_a_target_is_held_to():
+    table = ledger_tables.results_table(load_results())
+    assert "| ≤ 0 % (within 1 %) | 0.07 % |" in _row(table, "r8.linear.overshoot_outer")
+    assert "| ≤ 96 ms | 99 ms |" in _row(table, "r8.sim20.settling_max")
+
+
+def test_the_summary_puts_the_status_first_as_the_ledger_does():
+    results = load_results()
+    assert results["r8.linear.overshoot_outer"].summary().startswith(
+        "✓ meets: ours 0.07 %, target at most 0 % (within 1 %) — r8.linear.overshoot_outer "
+        "[§4.1, Eq. (62)] position-loop overshoot")
+    assert results["r8.sim20.settling_max"].summary().startswith(
+        "✗ misses: ours 99 ms, target at most 96 ms — r8.sim20.settling_max [§4.1, Eq. (61)] ")

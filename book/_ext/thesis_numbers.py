@@ -8,8 +8,9 @@ machinery, and the number is taken out of the caption text, so that it is shown 
 and tables that are not the thesis's keep their caption and get no number.
 
 Every code cell that checks a ledger claim (``claims.check("ch2.ik.eq10", ...)`` in its
-source) is a link target ``claim-<id>``: the role ``{claim}`ch2.ik.eq10``` links to it, or,
-for a claim checked without its id spelled out in the source, to the notebook that checks it.
+source) or a result of ``data/results.yaml`` (``check_result("r8.tick.worst", ...)``) is a link
+target ``claim-<id>``: the role ``{claim}`ch2.ik.eq10``` links to it, or, for an entry checked
+without its id spelled out in the source, to the notebook that checks it.
 
 Images inside a figure take their alt text from the caption.
 """
@@ -33,7 +34,7 @@ from sphinx.util.docutils import ReferenceRole
 NUMBERED = re.compile(r"^(?P<kind>Figure|Table)\s+(?P<number>[A-Z]?\d*(?:\.\d+)+|[A-Z]?\d+)"
                       r":\s*")
 EQUATION = re.compile(r"^eq-(?P<number>\d+[a-z]?)$")
-CHECK = re.compile(r"""claims\.check\(\s*["'](?P<id>[\w.\-]+)["']""")
+CHECK = re.compile(r"""\b(?:claims\.check|check_result)\(\s*["'](?P<id>[\w.\-]+)["']""")
 ROOT = Path(__file__).resolve().parents[2]
 
 
@@ -120,9 +121,10 @@ def init(app: Sphinx) -> None:
 
 
 def _claim_notebooks() -> dict[str, str]:
-    """The docname of the notebook that checks each claim (from ``data/claims/*.yaml``),
-    read again only when a ledger file changed (every unresolved claim reference asks)."""
-    paths = sorted((ROOT / "data" / "claims").glob("*.yaml"))
+    """The docname of the notebook that checks each claim (from ``data/claims/*.yaml``) and each
+    result (``data/results.yaml``), read again only when one of those files changed (every
+    unresolved claim reference asks)."""
+    paths = [*sorted((ROOT / "data" / "claims").glob("*.yaml")), ROOT / "data" / "results.yaml"]
     return _read_claim_notebooks(tuple((p, p.stat().st_mtime_ns, p.stat().st_size)
                                        for p in paths))
 
@@ -132,7 +134,7 @@ def _read_claim_notebooks(files: tuple[tuple[Path, int, int], ...]) -> dict[str,
     out = {}
     for path, _, _ in files:
         raw = yaml.safe_load(path.read_text(encoding="utf-8"))
-        for entry in raw.get("claims", []):
+        for entry in raw.get("claims", raw.get("results", [])):
             out[str(entry["id"])] = str(raw["notebook"]).removesuffix(".ipynb")
     return out
 

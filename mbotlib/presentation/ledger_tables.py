@@ -20,7 +20,7 @@ from ..claims import (
     load_ledger,
 )
 from ..figures import Figure, figures
-from ..results import RESULT_MARKS, Result, load_results
+from ..results import Result, load_results
 from ..units import unit_text
 from .tables import markdown_table
 
@@ -53,17 +53,18 @@ def claims_table(claims: list[Claim],
     unknown = set(columns) - set(TABLE_COLUMNS)
     if unknown:
         raise ValueError(f"unknown column(s) {sorted(unknown)}; choose from {list(TABLE_COLUMNS)}")
-    rows = []
-    for c in claims:
-        cells = {"id": f"`{c.id}`", "source": c.source,
-                 "claim": f"{c.quantity}<br>{{claim}}`{c.id}` · {c.source}",
-                 "quantity": c.quantity, "thesis": _value(c, c.thesis), "ours": _value(c, c.ours),
-                 "status": (f'<span class="mbot-status" data-status="{c.status}" '
-                            f'data-evidence="{c.evidence}" title="{c.status}">'
-                            f'{MARKS.get(c.status, "?")}</span>'),
-                 "evidence": c.evidence, "note": _folded(c.note), "cause": c.note}
-        rows.append([cells[k] for k in columns])
-    return markdown_table(columns, rows)
+    return markdown_table(columns, [[_cells(c)[k] for k in columns] for c in claims])
+
+
+def _cells(c: Claim) -> dict[str, str]:
+    """Every cell :func:`claims_table` can show for an entry (:func:`results_table` too)."""
+    return {"id": f"`{c.id}`", "source": c.source,
+            "claim": f"{c.quantity}<br>{{claim}}`{c.id}` · {c.source}",
+            "quantity": c.quantity, "thesis": _value(c, c.thesis), "ours": _value(c, c.ours),
+            "status": (f'<span class="mbot-status" data-status="{c.status}" '
+                       f'data-evidence="{c.evidence}" title="{c.status}">'
+                       f'{MARKS.get(c.status, "?")}</span>'),
+            "evidence": c.evidence, "note": _folded(c.note), "cause": c.note}
 
 
 def counts_table(ledger: dict[str, Claim] | None = None) -> str:
@@ -109,14 +110,19 @@ def figures_table(entries: list[Figure] | tuple[Figure, ...] | None = None) -> s
     return markdown_table(("figure", "caption", "status", "made by", "reason"), rows)
 
 
+#: The columns of :func:`results_table`: ``result`` is the quantity over the id (a link to the
+#: cell that checks it, as in :func:`claims_table`) and its source; ``target`` states the
+#: tolerance it is held to, as the check's line does; ``note`` folds the note away.
+RESULT_COLUMNS = ("status", "result", "target", "ours", "note")
+
+
 def results_table(results: dict[str, Result] | None = None) -> str:
-    """The results of ``data/results.yaml`` as a Markdown table: target, ours, status."""
+    """The results of ``data/results.yaml`` as a MyST Markdown table of :data:`RESULT_COLUMNS`,
+    with the cells of :func:`claims_table`."""
     results = load_results() if results is None else results
     rows = []
     for r in results.values():
-        unit = unit_text(r.unit)
-        bound = "≤ " if r.kind == "upper-bound" else ""
-        status = f"{RESULT_MARKS[r.result_status]} {r.result_status}"
-        rows.append((f"`{r.id}`", r.quantity, f"{bound}{brief(r.thesis)}{unit}",
-                     f"{brief(r.ours)}{unit}", status))
-    return markdown_table(("result", "quantity", "target", "ours", "status"), rows)
+        cells = _cells(r)
+        cells.update(status=r.label(), result=cells["claim"], target=r.target(at_most="≤ "))
+        rows.append([cells[k] for k in RESULT_COLUMNS])
+    return markdown_table(RESULT_COLUMNS, rows)
