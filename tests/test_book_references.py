@@ -24,6 +24,7 @@ NOT_PROSE = ("{math}", "{code", "{eval-rst}")
 ROLE = re.compile(r"\{[\w:.-]+\}`[^`]*`")
 INLINE_CODE = re.compile(r"``.+?``|`[^`\n]+`")
 MATH = re.compile(r"\$\$.+?\$\$|\$[^$\n]+\$", re.DOTALL)
+TEXT_IN_MATH = re.compile(r"\\text\{([^{}]*(?:\{[^{}]*\}[^{}]*)*)\}")
 LINK = re.compile(r"\[[^\]]*\]\([^)]*\)")
 COMMENT = re.compile(r"<!--.*?-->", re.DOTALL)
 #: What a link leaves behind in the prose scanned.
@@ -44,7 +45,7 @@ def prose(text: str) -> str:
                      and not m["info"].strip().startswith(NOT_PROSE) else "", text)
     text = ROLE.sub(LINKED, text)
     text = INLINE_CODE.sub("", text)
-    text = MATH.sub("", text)
+    text = MATH.sub(lambda m: " ".join(TEXT_IN_MATH.findall(m.group(0))), text)  # words stay
     return LINK.sub(LINKED, text)
 
 
@@ -96,10 +97,11 @@ def test_the_scan_finds_plain_references_and_passes_links():
     text = ("## Forward kinematics, Eq. (2)–(4)\n"
             "Figure 2.3 shows it; see Table 5.1, Fig. 4.3, Figs 4.9–4.10 and (Eq. 101).\n"
             "The equations (101)–(102); Tables 2.2 and 2.3.\n"
-            "Eq. {eq}`eq-2`–(4), {numref}`fig-5-1`, 5.3 and 5.4.\n")
+            "Eq. {eq}`eq-2`–(4), {numref}`fig-5-1`, 5.3 and 5.4.\n"
+            "$$J_t = J_m \\ \\text{(Eq. (83))}$$\n")
     assert plain_references(text) == [
         "Eq. (2)", "Figure 2.3", "Table 5.1", "Fig. 4.3", "Figs 4.9", "Eq. 101",
-        "equations (101)", "Tables 2.2", "…–(4)", "…, 5.3"]
+        "equations (101)", "Tables 2.2", "…–(4)", "…, 5.3", "Eq. (83)"]
     linked = ("## Forward kinematics, Eqs. {eq}`eq-2`–{eq}`eq-4`\n"
               "{numref}`fig-2-3` and {numref}`table-5-1`; {ref}`Table 6.1 <tab-6-1-landmarks>`.\n"
               "`Table 5.1` in code, $Eq. 3$ in math, [Figure 2.3](#fig-2-3) as a link,\n"
