@@ -30,12 +30,14 @@ COMMENT = re.compile(r"<!--.*?-->", re.DOTALL)
 #: What a link leaves behind in the prose scanned.
 LINKED = "\u27e8ref\u27e9"
 NUMBER = r"(?:\([A-Z]?\d+(?:\.\d+)*[a-z]?\)|[A-Z]?\d+(?:\.\d+)*[a-z]?)"
+#: After a link, a number alone: "(4)", "5.3", "A.2" (not a name such as the controller D2).
+NEXT = r"(?:\(\d+[a-z]?\)|(?:[A-Z]\.)?\d+(?:\.\d+)*\b)"
 #: "Eq. (87)", "Eqs. 2-4", "equations (101)", "Fig. 4.3", "Figs 4.9", "Figure 2.3",
 #: "Table A.1", and the plain number after a link: "{eq}`eq-2`–(4)", "{numref}`fig-5-1`, 5.3".
 REFERENCE = re.compile(
     rf"(?P<thesis>(?i:the thesis's)\s+)?"
     rf"\b(?P<kind>Eqs?\.|[Ee]quations?|Figs?\.?|Figures?|Tables?)\s*(?P<number>{NUMBER})"
-    rf"|{LINKED}\s*(?:[–-]|,|and|or|to)\s*(?P<next>{NUMBER})(?![\w.]*\s*(?:Hz|kHz|ms|s|V|mm)\b)")
+    rf"|{LINKED}\s*(?:[–-]|,|and|or|to)\s*(?P<next>{NEXT})(?![\w.]*\s*(?:Hz|kHz|ms|s|V|mm)\b)")
 
 
 def prose(text: str) -> str:
@@ -105,7 +107,8 @@ def test_the_scan_finds_plain_references_and_passes_links():
     linked = ("## Forward kinematics, Eqs. {eq}`eq-2`–{eq}`eq-4`\n"
               "{numref}`fig-2-3` and {numref}`table-5-1`; {ref}`Table 6.1 <tab-6-1-landmarks>`.\n"
               "`Table 5.1` in code, $Eq. 3$ in math, [Figure 2.3](#fig-2-3) as a link,\n"
-              "the thesis's Figure 5.2 (not reproduced), {eq}`eq-99` at 800 µs.\n"
+              "the thesis's Figure 5.2 (not reproduced), {eq}`eq-99` at 800 µs,\n"
+              "{eq}`eq-100` and D2.\n"
               "```python\n# Table 5.1\n```\n<!-- Figure 2.1 -->\n")
     assert plain_references(linked) == []
     assert plain_references("the thesis's Figure 2.3") == ["the thesis's Figure 2.3"]
