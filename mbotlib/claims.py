@@ -154,9 +154,11 @@ class Claim:
 
     def summary(self) -> str:
         """The status first, then ours and the thesis's value, then what the claim is."""
-        unit = unit_text(self.unit)
-        return (f"{MARKS.get(self.status, '?')} {self.status}: ours {self.shown(self.ours)}{unit}, "
-                f"thesis {brief(self.thesis)}{unit} — {self.id} [{self.source}] {self.quantity}")
+        def unit(value: Any) -> str:  # (a missing value shows as a dash alone, with no unit)
+            return "" if value is None else unit_text(self.unit)
+        return (f"{MARKS.get(self.status, '?')} {self.status}: ours {self.shown(self.ours)}"
+                f"{unit(self.ours)}, thesis {brief(self.thesis)}{unit(self.thesis)} — "
+                f"{self.id} [{self.source}] {self.quantity}")
 
 
 def _close(kind: str, ours: Any, thesis: Any, tolerance: dict[str, float]) -> bool:
@@ -263,7 +265,6 @@ def read_ledger_file(path: Path) -> tuple[dict[str, Any], list[Claim]]:
     return header, claims
 
 
-
 def claims_dir() -> Path:
     """The ledger's directory, ``claims/`` of :func:`mbotlib.data.data_dir`."""
     return data_dir() / "claims"
@@ -360,10 +361,7 @@ _LedgerDumper.add_representer(str, _str_presenter)
 
 def dump_ledger(raw: dict[str, Any]) -> str:
     """Serialise a ledger file with its fields in the canonical order."""
-    claims = [
-        {key: entry[key] for key in FIELDS if key in entry}
-        for entry in raw["claims"]
-    ]
+    claims = [{key: entry[key] for key in FIELDS if key in entry} for entry in raw["claims"]]
     header = {k: v for k, v in raw.items() if k != "claims"}
     return yaml.dump({**header, "claims": claims}, Dumper=_LedgerDumper, sort_keys=False,
                      allow_unicode=True, width=100)

@@ -315,6 +315,15 @@ def test_summary_puts_the_status_first(ledger_dir):
     assert line.startswith("✓ reproduced: ours 10.02 mm, thesis 10 mm — t.good ")
 
 
+def test_summary_shows_no_unit_after_a_missing_value():
+    """A value that is not there prints as a dash alone: "ours —, thesis 0.08 m", never "— m"."""
+    claim = claims.Claim(id="t.none", source="Fig. 1", quantity="q", unit="m", thesis=0.08,
+                         tolerance={"rel": 0.01}, status="not-reproducible")
+    assert claim.summary().startswith("∅ not-reproducible: ours —, thesis 0.08 m — t.none ")
+    claim.thesis = None
+    assert claim.summary().startswith("∅ not-reproducible: ours —, thesis — — t.none ")
+
+
 def test_markdown_table_links_each_claim_and_folds_its_note(ledger_dir):
     table = ledger_tables.claims_table([claims.get("t.good")]).splitlines()
     assert table[0] == "| status | claim | thesis | ours | evidence | note |"
