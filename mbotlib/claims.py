@@ -19,25 +19,21 @@ The ledger lives in ``data/claims/*.yaml``, one file per notebook, each of the f
         note: ""
 
 ``thesis`` is the number (or list, or formula) as printed; formulas are SymPy text in the
-shorthand of §2.5.1 (``c1`` for ``cos(theta1)``, see :mod:`mbotlib.symbolic`);
-``ours`` is written only by the
-code (``make ledger`` runs the notebooks with ``MBOT_RECORD_CLAIMS=1``, and :func:`check`
-then records the value it is given); ``tolerance`` decides ``reproduced`` against
-``deviates`` with ``|ours - thesis| <= abs + rel * |thesis|`` element by element (for an
-``upper-bound`` claim, "less than X" in the thesis: ``ours <= thesis + abs + rel * |thesis|``;
-for a ``lower-bound`` claim, "more than X": ``ours >= thesis - abs - rel * |thesis|``).
-A ``deviates`` entry must carry the investigated cause in ``note``; a
-``not-reproducible`` entry carries the reason and no ``ours``.
-
-In the notebooks, ``check(id, value)`` fails when the value no longer matches the
-committed ``ours`` (a regression), or when the entry's status does not follow from
-``thesis``, ``ours`` and ``tolerance``.  ``python -m mbotlib.claims`` prints the counts.
+shorthand of §2.5.1 (``c1`` for ``cos(theta1)``, see :mod:`mbotlib.symbolic`); ``ours`` is
+written only by the code (``make ledger`` runs the notebooks with ``MBOT_RECORD_CLAIMS=1``, and
+:func:`check` records the value it is given); ``tolerance`` decides ``reproduced`` against
+``deviates``: ``|ours - thesis| <= abs + rel * |thesis|`` element by element (``upper-bound``,
+"less than X": ``ours <= thesis + abs + rel * |thesis|``; ``lower-bound``: the mirror image).
+A ``deviates`` entry carries the investigated cause in ``note`` and, in ``cause``, whether the
+note demonstrates it (:data:`CAUSES`); a ``not-reproducible`` entry the reason and no ``ours``.
+In the notebooks, ``check(id, value)`` fails when the value no longer matches the committed
+``ours`` (a regression), or when the status does not follow from ``thesis``, ``ours`` and
+``tolerance``.  ``python -m mbotlib.claims`` prints the counts.
 
 ``evidence`` says what kind of evidence an entry is (:data:`EVIDENCE`). Only an
-``independent`` entry that is ``reproduced`` counts as evidence that the thesis holds: the
-other kinds restate an input, confirm a value that was fitted to them, describe this
-project's own code, or hold a simulation against a measurement.  A ``thesis`` value that the
-text does not print but implies is marked in ``quantity`` as ``(thesis implies X: 'quote')``.
+``independent`` entry that is ``reproduced`` counts as evidence that the thesis holds.  A
+``thesis`` value the text does not print but implies is marked in ``quantity`` as
+``(thesis implies X: 'quote')``.
 """
 
 from __future__ import annotations
@@ -73,8 +69,10 @@ EVIDENCE = {
     "companion": "a property of this project's own code (the firmware, the protocol)",
     "simulation-vs-measurement": "a simulation held against a measured result",
 }
+#: Whether a ``deviates`` entry's note demonstrates its cause (the errata) or found none.
+CAUSES = {"demonstrated": "the note demonstrates the cause", "not-found": "no cause was found"}
 FIELDS = ("id", "source", "quantity", "unit", "kind", "thesis", "ours", "tolerance",
-          "regression", "status", "evidence", "note")
+          "regression", "status", "evidence", "cause", "note")
 REQUIRED = ("id", "source", "quantity", "unit", "thesis", "tolerance", "status", "evidence")
 #: How a constructed ``thesis`` value is labelled in ``quantity``.
 IMPLIES = re.compile(r"\(thesis implies (?P<value>[^:()]+): '[^']+'\)")
@@ -102,6 +100,7 @@ class Claim:
     ours: Any = None
     kind: str = "number"
     note: str = ""
+    cause: str = ""
     regression: dict[str, float] = field(default_factory=lambda: dict(DEFAULT_REGRESSION))
     chapter: str = ""
     file: Path | None = None
@@ -143,6 +142,8 @@ class Claim:
                        f"thesis={brief(self.thesis)}")
         if self.status in ("deviates", "not-reproducible") and not self.note.strip():
             out.append(f"a {self.status!r} claim needs a note giving the cause")
+        if (self.status == "deviates") != (self.cause in CAUSES):
+            out.append(f"a 'deviates' claim, and only one, has cause: {' or '.join(CAUSES)}")
         return out
 
     def shown(self, value: Any) -> str:
@@ -219,9 +220,9 @@ def _parse(entry: dict[str, Any], chapter: str, file: Path) -> Claim:
     unknown = set(entry) - set(FIELDS)
     if unknown:
         raise DataError(f"{where}: unknown field(s) {sorted(unknown)}")
-    if entry["evidence"] not in EVIDENCE:
-        raise DataError(f"{where}: evidence {entry['evidence']!r} is not one of "
-                        f"{list(EVIDENCE)}")
+    for name, allowed in (("evidence", EVIDENCE), ("cause", CAUSES)):
+        if name in entry and entry[name] not in allowed:
+            raise DataError(f"{where}: {name} {entry[name]!r} is not one of {list(allowed)}")
     if not isinstance(entry["tolerance"], dict) or set(entry["tolerance"]) - {"abs", "rel"}:
         raise DataError(f"{where}: tolerance must be a mapping with 'abs' and/or 'rel'")
     claim = Claim(
@@ -236,6 +237,7 @@ def _parse(entry: dict[str, Any], chapter: str, file: Path) -> Claim:
         ours=entry.get("ours"),
         kind=str(entry.get("kind", "number")),
         note=str(entry.get("note") or ""),
+        cause=str(entry.get("cause") or ""),
         regression={k: float(v)
                     for k, v in (entry.get("regression") or DEFAULT_REGRESSION).items()},
         chapter=chapter,

@@ -79,6 +79,7 @@ claims:
   tolerance: {abs: 0.1}
   status: deviates
   evidence: independent
+  cause: demonstrated
   note: a typo in the thesis
 - id: t.nr
   source: "Fig. 1"

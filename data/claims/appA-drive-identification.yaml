@@ -216,6 +216,7 @@ claims:
     abs: 0.01
   status: deviates
   evidence: independent
+  cause: demonstrated
   note: 'Table 5.1''s 214.28 is the nominal ratio (1500/7 = 214.2857), not a measurement. The ratio of
     Table A.4''s two speed columns is 198.2 ± 1.0 (rows 195-201), 7.5 % lower: either the motor-shaft
     speed estimated as $(V - R I)/k_m$ is 8 % low under the gear train''s load ($R$ and $k_m$ come from
@@ -298,6 +299,7 @@ claims:
     abs: 0.01
   status: deviates
   evidence: independent
+  cause: not-found
   note: 'No measurement in the thesis gives 7.60 rad/s, and the cause is unknown. Ours is the identified
     model at the 5 V drive supply with the total Coulomb friction (9.05 rad/s). Tried: without friction
     9.65; with $R_a$ from the Table A.1 slope 8.99; with $k_m$ from the A.3 slope 8.97; with the gear

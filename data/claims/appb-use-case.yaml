@@ -25,6 +25,7 @@ claims:
     abs: 0.001
   status: deviates
   evidence: companion
+  cause: demonstrated
   note: 'The printed ready pose has $q_4$ = 120°, outside the first-octant joint limits of §6.1.2 (0 ≤
     $q_4$ ≤ 90°) that the firmware enforces: the firmware rejects it with error:9 joint limit.  A genuine
     inconsistency of the thesis (its ready pose was chosen from the singularity analysis of §2.7, its

@@ -26,6 +26,7 @@ claims:
     rel: 0.02
   status: deviates
   evidence: independent
+  cause: not-found
   note: 'No pose gives 0.88 mN·m with Table 2.2: link 5 (11.72 g, centre 17.1 mm from the joint-5 axis)
     alone reaches 1.97 mN·m and links 5 and 6 together 1.69 mN·m; sweeps of $q_5$ give 0 (others at zero),
     0.73 (ready pose) and 1.69 mN·m ($q_2$ = 90°). The value does not depend on the reconstructed $d_5$
@@ -46,6 +47,7 @@ claims:
     rel: 0.01
   status: deviates
   evidence: independent
+  cause: not-found
   note: Ours is 6.8 % above the printed value with $d_5$ = 60 mm (it would match at $d_5$ of about 55.6
     mm); the variation grows with $d_5$. The printed pair (variation, factor) is, however, inconsistent
     with Tables 2.2-2.3 as a whole (see {claim}`ch2.inertia.m11_factor`), so the gap is not taken as evidence
@@ -61,6 +63,7 @@ claims:
     rel: 0.01
   status: deviates
   evidence: independent
+  cause: not-found
   note: '''Variation factor'' read as max/min, as in the Robotics Toolbox book [16] the thesis follows.
     Our $M_{11}$ falls to 4.6 × 10⁴ g·mm² when the arm folds towards the joint-1 axis, giving a factor
     of about 8. The printed factor 1.986 with the printed variation 3.12 × 10⁵ implies $M_{11}$ between
@@ -97,6 +100,7 @@ claims:
     rel: 0.02
   status: deviates
   evidence: reconstruction-input
+  cause: demonstrated
   note: 'Units slip: the mean of $M_{22}$ over the first-octant workspace is 2.44 × 10⁻⁴ kg·m² = 2.44
     × 10⁵ g·mm² (with $d_5$ = 60 mm), and $M_{22}$ never exceeds 3.6 × 10⁻⁴ kg·m² anywhere in that workspace.
     The printed 2.3918 × 10⁻³ kg·m² is 2.3918 × 10⁵ g·mm² converted with 10⁻⁸ instead of 10⁻⁹. The slip
@@ -145,6 +149,7 @@ claims:
   tolerance: {}
   status: deviates
   evidence: independent
+  cause: demonstrated
   note: 'Sign typo: solving the four boundary conditions gives $a_3 = -2 (\theta_f - \theta_0)/t_f^3 +
     (\dot\theta_f + \dot\theta_0)/t_f^2$ (Craig, Eq. 7.11). The printed $-(\dot\theta_f - \dot\theta_0)/t_f^2$
     agrees only when $\dot\theta_f = -\dot\theta_0$, e.g. rest-to-rest motion; with the printed $a_3$

@@ -41,6 +41,7 @@ claims:
   tolerance: {}
   status: deviates
   evidence: independent
+  cause: demonstrated
   note: 'Sign typo in the printed $R_{31}$: the $c_6$ term must be subtracted, $R_{31} = s_6 (s_2 s_4
     - c_2 c_3 c_4) - c_6 (c_5 (c_4 s_2 + c_2 c_3 s_4) + c_2 s_3 s_5)$. Evidence: with the printed sign
     the third row of ${}^0_6R$ is not a unit vector ($R_{31}^2 + R_{32}^2 + R_{33}^2 \ne 1$ in general),
@@ -256,6 +257,7 @@ claims:
   tolerance: {}
   status: deviates
   evidence: independent
+  cause: demonstrated
   note: 'Typo: the third term is printed $s_6^2 k_1$; expanding $P_x s_6 + P_y c_6$ with Eq. (16)-(17)
     gives $c_6^2 k_1$, which is what makes the printed result Eq. (18), $P_x s_6 + P_y c_6 = k_1$, true.'
 - id: ch2.ik.eq18
@@ -284,6 +286,7 @@ claims:
     rel: 1.0e-06
   status: deviates
   evidence: independent
+  cause: demonstrated
   note: 'Notational slip: with $\mathrm{atan2}(y, x)$ as defined on p. 17, $\tan^{-1}(P_y/P_x)$ is $\mathrm{atan2}(P_y,
     P_x)$, not $\mathrm{atan2}(P_x, P_y)$. The final formula of Eq. (21) nevertheless uses $\mathrm{atan2}(P_x,
     P_y)$ correctly (it follows from writing $P_x = \rho \sin\beta$, $P_y = \rho \cos\beta$), see {claim}`ch2.ik.eq21`.'
@@ -475,6 +478,7 @@ claims:
     abs: 0
   status: deviates
   evidence: independent
+  cause: demonstrated
   note: 'No axis-aligned 40 × 40 × 30 mm box fits inside the wrist workspace of the first-octant joint
     bounds of §6.1.2 (largest lattice cube about 20 mm at 2.5 mm resolution, with the reconstructed $d_5$
     = 60 mm); with the full joint range it fits easily. The thesis states the envelope as the design requirement

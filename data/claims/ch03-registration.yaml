@@ -26,6 +26,7 @@ claims:
     abs: 1.0e-09
   status: deviates
   evidence: independent
+  cause: demonstrated
   note: Eq. (47) omits the reflection guard. For coplanar fiducials (any three points, as in §6.2; the
     four Table 6.1 landmarks, all at $z$ = 19 mm) $H$ has a zero singular value, both signs of its singular
     vectors give a valid SVD, and for one of them $V U^T$ is a reflection (determinant -1); which one

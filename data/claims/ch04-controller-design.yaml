@@ -68,6 +68,7 @@ claims:
     abs: 0.001
   status: deviates
   evidence: independent
+  cause: demonstrated
   note: $\zeta(0.2) = -\ln 0.2 / \sqrt{\pi^2 + \ln^2 0.2}$ = 0.45595, which rounds to 0.456; 0.457 is
     the damping for $M_p$ = 19.9 %. A rounding slip in the last digit; §4.2.1.1 repeats it as '.46'.
 - id: ch4.req.sigma_inner
@@ -80,6 +81,7 @@ claims:
     abs: 1
   status: deviates
   evidence: independent
+  cause: demonstrated
   note: Eq. (58) as printed, $\ln(1\%)/t_s$, is negative (-191.9); the thesis prints +192, Eq. (63) prints
     its counterpart as -47.9 and §4.2.1.2 as +47.97. The magnitude 191.9 1/s is right as a decay rate
     (poles left of $-\sigma$). The formula also uses a 1 % band while settling is judged at 2 % (that
@@ -269,6 +271,7 @@ claims:
     abs: 0.01
   status: deviates
   evidence: independent
+  cause: not-found
   note: 'The text''s ''-4.67'' contradicts Eq. (87)/(92), whose roots are -6.5625 and -7.2657 × 10⁵, and
     the same paragraph''s pole-zero reading -6.5624. It would need $J_t$ = 1.083 × 10⁻⁷ kg·m² ($M_{22}$
     = 3.83 × 10⁻³ kg·m²). Cause not found. Tried (Chapter 4 notebook): the 30 g payload of §2.8.5 at the
@@ -289,6 +292,7 @@ claims:
     rel: 0.0001
   status: deviates
   evidence: independent
+  cause: demonstrated
   note: 'Eq. (90)''s $R_a J_t/k_m^2$ is 0.1615 s. The printed 2.6955 s is $J_t/B_T$ (claim {claim}`ch4.plant.tau_m_j_over_b`),
     the ''$\approx J/B$'' of Eq. (90). That approximation needs $k_m^2/R_a \ll B$, but here $k_m^2/R_a$
     = 4.8 × 10⁻⁷ N·m·s is 17 times $B_T$: back-EMF damping dominates. The true dominant time constant
@@ -325,6 +329,7 @@ claims:
     abs: 0.001
   status: deviates
   evidence: independent
+  cause: demonstrated
   note: The exact 10-90 % rise of Eq. (87) is ln 9/6.5625 = 0.3348 s (dominated by the slow pole); the
     printed 0.338 s is 1 % longer, the error of a coarse simulation grid (python-control's default grid
     gives 0.340 s). Not a model difference.
@@ -434,6 +439,7 @@ claims:
     abs: 0.002
   status: deviates
   evidence: independent
+  cause: not-found
   note: 1/(1 + 35.9 × 1.9303) = 0.0142, which rounds to 0.01, not 0.02. A gain of 25.4 would give 0.02
     (the text first tries lower gains); or the error was read from the plot.
 - id: ch4.inner.origin_lag
@@ -450,6 +456,7 @@ claims:
     abs: 0.1
   status: deviates
   evidence: independent
+  cause: not-found
   note: '''Ideally a pole and a zero placed at 0'': the limit z, p → 0 of K (s+z)/(s+p) is the P loop
     judged against a final value of 1 (K = 35.9): 5.06 ms and 11.14 ms. The printed 5.2/11.5 ms are 3
     % longer; the thesis''s actual near-origin placement and gain are not given, so the residual cannot
@@ -475,6 +482,7 @@ claims:
     abs: 0.5
   status: deviates
   evidence: independent
+  cause: demonstrated
   note: 'At 2 % ours is 10.8 ms: the closed-loop pole at -62.2 next to the compensator zero at -60 leaves
     a slow tail (the 2.75 % overshoot is that tail). The printed ''~5 ms'' is the time of the peak (4.96
     ms): the thesis read ''settled'' where the fast transient ends. No standard band gives 5 ms (5 %:
@@ -605,6 +613,7 @@ claims:
     abs: 0.05
   status: deviates
   evidence: independent
+  cause: demonstrated
   note: 'Depends on the discretization. A sampled loop (ZOH plant at 800 µs) crosses both 10 % and 90
     % at the first sample: python-control reports 0 (0.8 ms at best). The hybrid loop (continuous drive
     Eq. (87), $D_1$ sampling and holding - a Simulink model with a discrete controller) rises in 0.575
@@ -619,6 +628,7 @@ claims:
     abs: 0.1
   status: deviates
   evidence: independent
+  cause: demonstrated
   note: No definition gives 1 ms. After the first-sample peak at 0.8 ms the response sits ~3 % high on
     the slow lag tail and enters the 2 % band at 10.6 ms (hybrid; sampled 11.2 ms); the 5 % band gives
     1.4 ms (hybrid) / 1.6 ms (sampled). As for Fig. 4.10, the thesis read 'settled' where the fast transient
@@ -658,6 +668,7 @@ claims:
     abs: 1
   status: deviates
   evidence: independent
+  cause: demonstrated
   note: 'The fully digital multirate hybrid loop ($D_1$ at 800 µs, $D_2$ at 3.2 ms, continuous drive)
     settles (2 %) at 28.3 ms, 9 % later than printed; $D_1$ by Tustin or matched pole-zero 28.3 ms, $D_2$
     at 800 µs 33.8 ms, seen at the 3.2 ms samples 28.8 ms, and it settles by 26.5 ms only in a 2.5 % band.
@@ -728,6 +739,7 @@ claims:
     abs: 0.01
   status: deviates
   evidence: independent
+  cause: demonstrated
   note: 'The magnitude is right ($\ln(0.01)/0.096$ = -47.97), the sign is not: Eq. (63) prints -47.9 for
     the same formula, Eq. (58) +192 for its inner-loop counterpart ({claim}`ch4.req.sigma_inner`). As
     a decay rate (poles left of $-\sigma$) the positive value is the usual convention, so the slip is
@@ -743,6 +755,7 @@ claims:
   tolerance: {}
   status: deviates
   evidence: independent
+  cause: not-found
   note: §4.1's 'less approximately 8 rad/s' is exceeded by the identified model at the 5 V supply (9.05
     rad/s with the total Coulomb friction, 9.65 rad/s without); Table 5.1's 7.6 rad/s satisfies it. The
     gap is the one investigated at {claim}`appA.t51.omega_max`.
@@ -771,6 +784,7 @@ claims:
     rel: 0.01
   status: deviates
   evidence: independent
+  cause: demonstrated
   note: 'The approximation gives -6.188, 5.7 % from the exact -6.5625. Cause tested in the cell: Eq. (88)-(89)
     drop the viscous friction $B_T$; $B_T R_a/k_m^2$ = 0.060, and with it kept, $-(k_m^2 + B_T R_a)/(R_a
     J_t)$ = -6.5625, within 10⁻⁵ of the exact pole. The condition $L_a \ll R_a^2 J/k_m^2$ holds by a factor

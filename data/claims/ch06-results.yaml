@@ -58,6 +58,7 @@ claims:
   tolerance: {}
   status: deviates
   evidence: independent
+  cause: not-found
   note: The digital loop ($D_1$, $D_2$ with ZOH) exceeds 0.02 rad/s for 0.4 % of the run, peaking at 0.029
     rad/s at the first outer-loop sample (t = 3.2 ms, before the position loop updates its speed command)
     and briefly where the blends switch the acceleration; the continuous loop stays within 0.0053 rad/s
@@ -98,6 +99,7 @@ claims:
     rel: 0.25
   status: deviates
   evidence: independent
+  cause: not-found
   note: 'The conclusion''s ''velocity with an error of 0.0018'' is 16 times below the simulated peak velocity
     error (0.029 rad/s digital, 0.0053 rad/s continuous) and contradicts §6.4''s ''less than 0.02 rad/s'',
     which the simulation supports. Cause not found: no simulated error is near 0.0018 (velocity 0.029
@@ -115,6 +117,7 @@ claims:
     rel: 0.25
   status: deviates
   evidence: independent
+  cause: not-found
   note: 'The conclusion''s ''position with an error of 0.018 [rads⁻¹]'' is 145 times the simulated peak
     position error (1.2 × 10⁻⁴ rad) and carries a velocity unit; §6.4''s ''less than 1.8 × 10⁻⁴ rad''
     is what the simulation supports. Cause not found: no simulated error is near 0.018 in either unit
@@ -169,6 +172,7 @@ claims:
     abs: 0
   status: deviates
   evidence: independent
+  cause: not-found
   note: 'Joints 2 and 4 carry the z motion in every one of the eight inverse-kinematics branches of the
     start pose (printed in the cell). Joint 5 cannot: its axis passes through the wrist point and the
     tool transform is a pure rotation (§2.2), so the position columns of the Jacobian for joints 5 and
@@ -186,6 +190,7 @@ claims:
     abs: 0.5
   status: deviates
   evidence: independent
+  cause: demonstrated
   note: 0.5 rad is 28.65°; the text rounds it to 30°. The simulation uses the radian value (0.5 rad).
 - id: ch6.fig6_8.degrees
   source: §6.4, p. 60

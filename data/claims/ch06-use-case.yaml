@@ -13,6 +13,7 @@ claims:
     abs: 0.01
   status: deviates
   evidence: independent
+  cause: demonstrated
   note: The two point triples are not congruent (side lengths 4.90, 5.48, 6.78 against 4.47, 4.12, 5.74),
     so no rigid transform maps one onto the other; the least-squares T (a 21.2° rotation, mostly about
     z, and a translation) leaves residuals 0.36, 0.59, 0.81 (FRE 0.61; no unit printed). The text states
@@ -34,6 +35,7 @@ claims:
     abs: 0.1
   status: deviates
   evidence: independent
+  cause: not-found
   note: 'Ours is 10.9 mm from the thesis. No rigid registration of the printed landmarks can give the
     printed point: with Eq. (48), $\lVert T x - CP_t \rVert = \lVert x - CP_m \rVert$ = 7.23 mm for any
     rotation, any correspondence order, $R$ or $R^T$, with or without the reflection guard, but the printed
@@ -67,6 +69,7 @@ claims:
     abs: 0.3
   status: deviates
   evidence: input
+  cause: not-found
   note: 'The measured points lie 1.1-2.3 mm from the set position (the table gives them in the model frame,
     not in the workspace frame of the printed target), four to eight times the 0.3 mm requirement. A restated
     measurement, not a computation from the thesis''s inputs: the thesis itself says the results ''show

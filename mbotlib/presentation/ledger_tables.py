@@ -7,6 +7,7 @@ from __future__ import annotations
 from typing import Any
 
 from ..claims import (
+    CAUSES,
     EVIDENCE,
     MARKS,
     STATUSES,
@@ -120,3 +121,23 @@ def results_table(results: dict[str, Result] | None = None) -> str:
         rows.append((f"`{r.id}`", r.quantity, f"{bound}{brief(r.thesis)}{unit}",
                      f"{brief(r.ours)}{unit}", status))
     return markdown_table(("result", "quantity", "target", "ours", "status"), rows)
+
+
+def errata(cause: str, ledger: dict[str, Claim] | None = None) -> list[str]:
+    """The errata page as Markdown, one block per chapter (a ``###`` heading and a list): the
+    ``deviates`` entries whose ``cause`` is ``cause`` (``demonstrated``: the errata;
+    ``not-found``: the discrepancies whose cause was not found), each with the printed and the
+    computed value, its note and a link to its evidence."""
+    if cause not in CAUSES:
+        raise ValueError(f"cause must be one of {tuple(CAUSES)}, got {cause!r}")
+    ledger = load_ledger() if ledger is None else ledger
+    entries = [c for c in ledger.values() if c.status == "deviates" and c.cause == cause]
+    blocks = []
+    for chapter in sorted({c.chapter for c in entries}, key=chapter_key):
+        items = []
+        for c in (c for c in entries if c.chapter == chapter):
+            items.append(f"- **{c.source}**, {c.quantity}: printed {_value(c, c.thesis)}, "
+                         f"computed {_value(c, c.ours)}.  \n  {c.note.strip()} "
+                         f"(evidence: {{claim}}`{c.id}`)")
+        blocks.append(f"### {chapter_name(chapter)}\n\n" + "\n".join(items))
+    return blocks
