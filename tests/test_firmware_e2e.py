@@ -253,3 +253,11 @@ def test_stdio_mode_is_deterministic():
     assert first.output == second.output and first.report == second.report
     assert first.output.count("ok\r\n") == 4
     assert abs(first.tick_us()["period_mean"] - 800) < 1
+
+
+@pytest.mark.parametrize("controller", ["thesis", "redesign"])
+def test_the_firmware_names_its_controller(controller):
+    """The help text says which build runs: a notebook can check it runs the thesis's D1/D2."""
+    with Simulator(plant="hold", controller=controller) as simulator, MBot(simulator.port) as bot:
+        assert bot.controller() == controller
+        assert bot.help()[-1] == f"[controller {controller}]"

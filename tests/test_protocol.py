@@ -100,3 +100,13 @@ def test_limits_from_help():
     assert lower.tolist() == [0] * 6 and upper.tolist() == [90, 45, 45, 90, 90, 90]
     with pytest.raises(ProtocolError):
         protocol.parse_limits(["[G0; help]"])
+
+
+def test_controller_from_help():
+    """G0 names the controller the firmware was built with (Chapters 5-6: the thesis's D1/D2;
+    Chapter 8: the redesign)."""
+    assert protocol.parse_controller(["[G0; help]", "[controller thesis]"]) == "thesis"
+    assert protocol.parse_controller(["[controller redesign]\r\n"]) == "redesign"
+    for lines in (["[G0; help]"], ["[controller other]"]):
+        with pytest.raises(ProtocolError, match="controller"):
+            protocol.parse_controller(lines)

@@ -169,13 +169,21 @@ TEST(every_line_gets_one_terminal_reply) {
   CHECK_STR(bench.send("1;"), "error:2 expected a letter\r\n");
 }
 
-TEST(help_lists_commands_and_limits) {
+TEST(help_lists_commands_limits_and_controller) {
   Bench bench;
   const std::string help = bench.send("G0;");
   CHECK(help.find("[G6 a<joint 1-6> b<offset>;") != std::string::npos);
+  // The last line names the build's joint controller (controller_gains.h).
   CHECK(help.find("[limits lower:0.000,0.000,0.000,0.000,0.000,0.000 "
-                  "upper:90.000,45.000,45.000,90.000,90.000,90.000]\r\nok\r\n") !=
-        std::string::npos);
+                  "upper:90.000,45.000,45.000,90.000,90.000,90.000]\r\n"
+                  "[controller " MBOT_CONTROLLER_NAME "]\r\nok\r\n") != std::string::npos);
+  CHECK(std::string(MBOT_CONTROLLER_NAME) ==
+#ifdef MBOT_CONTROLLER_THESIS
+        "thesis"
+#else
+        "redesign"
+#endif
+  );
 }
 
 TEST(motion_commands_set_targets_within_limits) {

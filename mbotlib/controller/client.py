@@ -205,6 +205,11 @@ class MBot:
         """The joint limits the firmware enforces [deg], from its help text."""
         return protocol.parse_limits(self.help())
 
+    def controller(self) -> str:
+        """The joint controller the firmware was built with (``"thesis"``: D1/D2 of Eq. (101)-
+        (102), as Chapters 5-6 reproduce them; ``"redesign"``: Chapter 8's), from its help text."""
+        return protocol.parse_controller(self.help())
+
     def stop(self) -> None:
         """Immediate stop: one real-time byte, written at once (on a fresh connection, before
         any handshake) and drained to the line before this returns; the joints hold where they

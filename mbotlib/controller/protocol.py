@@ -307,3 +307,17 @@ def parse_limits(help_lines: Iterable[str]) -> tuple[NDArray[np.float64], NDArra
         if match:
             return _six(match[1], line), _six(match[2], line)
     raise ProtocolError("the help text has no '[limits ...]' line")
+
+
+#: The joint controllers a firmware build runs (``make CONTROLLER=...``): the redesign of
+#: Chapter 8 (the default) or the thesis's D1/D2 of Eq. (101)-(102).
+CONTROLLERS = ("redesign", "thesis")
+
+
+def parse_controller(help_lines: Iterable[str]) -> str:
+    """The firmware build's joint controller from the G0 help text: ``[controller thesis]``."""
+    for line in help_lines:
+        match = re.match(r"^\[controller (\S+)\]$", line.strip())
+        if match and match[1] in CONTROLLERS:
+            return match[1]
+    raise ProtocolError(f"the help text names no controller of {CONTROLLERS}")

@@ -62,7 +62,7 @@ def _sources() -> list[Path]:
 
 #: The joint controllers the firmware builds with (``make CONTROLLER=...``): the redesign of
 #: Chapter 8 (:mod:`mbotlib.redesign`, the default build) and the thesis's D1/D2 (Chapters 5-6).
-CONTROLLERS = ("redesign", "thesis")
+CONTROLLERS = protocol.CONTROLLERS
 
 
 def build_firmware(controller: str = "redesign") -> Path:

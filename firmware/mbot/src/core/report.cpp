@@ -1,5 +1,6 @@
 #include "report.h"
 
+#include "controller_gains.h"
 #include "progmem.h"
 
 namespace mbot {
@@ -117,6 +118,9 @@ void help(const State& s, Output& out) {
   out.flash_text(MBOT_STR(" upper:"));
   out.millidegree_list(s.limits.upper_mdeg, kJoints);
   out.put(']');
+  out.line_end();
+  // The build's joint controller (controller_gains.h): the thesis's D1/D2 or the redesign.
+  out.flash_text(MBOT_STR("[controller " MBOT_CONTROLLER_NAME "]"));
   out.line_end();
 }
 

@@ -1,0 +1,62 @@
+"""Which firmware build each notebook runs: the pages that reproduce the thesis (Chapters 5
+and 6, the use case of Appendix B) run its D1/D2 (``controller="thesis"``) and check that the
+running firmware says so; Appendix C, on the protocol, says which build it runs."""
+
+import ast
+import json
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+THESIS_PAGES = ("ch05_prototype", "ch06_results", "appB_use_case")
+#: The calls that start the firmware; each defaults to the redesign.
+FIRMWARE_CALLS = ("Simulator", "tick_under_hostile_traffic")
+
+
+def _cells(name, kind):
+    cells = json.loads((ROOT / "notebooks" / f"{name}.ipynb").read_text(encoding="utf-8"))["cells"]
+    return [c for c in cells if c["cell_type"] == kind]
+
+
+def _calls(name):
+    code = "\n".join("".join(c["source"]) for c in _cells(name, "code"))
+    for node in ast.walk(ast.parse(code)):
+        if isinstance(node, ast.Call):
+            func = node.func
+            called = func.attr if isinstance(func, ast.Attribute) else getattr(func, "id", "")
+            keywords = {k.arg: k.value for k in node.keywords}
+            yield called, keywords, code
+
+
+def _literal(node):
+    return node.value if isinstance(node, ast.Constant) else None
+
+
+@pytest.mark.parametrize("name", THESIS_PAGES)
+def test_a_page_that_reproduces_the_thesis_runs_its_controller(name):
+    calls = list(_calls(name))
+    starts = [(called, kw) for called, kw, _ in calls if called in FIRMWARE_CALLS]
+    if name != "ch06_results":  # (Chapter 6 runs the firmware through mbotlib's replay)
+        assert starts, f"{name} starts no firmware"
+    wrong = [called for called, kw in starts if _literal(kw.get("controller")) != "thesis"]
+    assert wrong == [], f"{name}: {wrong} without controller=\"thesis\""
+    other = [called for called, kw, _ in calls
+             if "controller" in kw and _literal(kw["controller"]) != "thesis"]
+    assert other == [], f"{name}: {other} with a controller other than \"thesis\""
+
+
+@pytest.mark.parametrize("name", ("ch05_prototype", "appB_use_case"))
+def test_the_page_checks_that_the_firmware_runs_the_thesis_build(name):
+    """The running firmware names its build (G0); the page checks it, not only what it asked."""
+    code = "\n".join("".join(c["source"]) for c in _cells(name, "code"))
+    assert "controller() == \"thesis\"" in code or "controller == \"thesis\"" in code
+
+
+def test_appendix_c_says_which_build_runs():
+    text = " ".join("".join(c["source"]) for c in _cells("appC_commands", "markdown"))
+    assert "default build, with the redesigned joint controller of Chapter 8" in " ".join(
+        text.split())
+    outputs = "".join("".join(o.get("text", "")) for c in _cells("appC_commands", "code")
+                      for o in c.get("outputs", []))
+    assert "[controller redesign]" in outputs
