@@ -154,7 +154,8 @@ def status_line(label: str, entry: Any, reference: str) -> str:
     status ``label`` first, then ``entry``'s value at the digits it shows and what it is held
     against (``reference``), then what was checked, the part that may wrap:
     ``"✓ reproduced: ours 10.02 mm, thesis 10 mm — <id> [<source>] <quantity>"``."""
-    return (f"{label}: ours {entry.shown(entry.ours)}{unit_text(entry.unit)}, {reference} — "
+    unit = "" if entry.ours is None else unit_text(entry.unit)  # (no unit after a dash)
+    return (f"{label}: ours {entry.shown(entry.ours)}{unit}, {reference} — "
             f"{entry.id} [{entry.source}] {entry.quantity}")
 
 

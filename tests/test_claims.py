@@ -79,6 +79,7 @@ claims:
   tolerance: {abs: 0.1}
   status: deviates
   evidence: independent
+  cause: demonstrated
   note: a typo in the thesis
 - id: t.nr
   source: "Fig. 1"
@@ -313,6 +314,15 @@ def test_summary_puts_the_status_first(ledger_dir):
     """The status leads, then ours and the thesis's value; the rest may wrap."""
     line = claims.check("t.good", 10.02).summary()
     assert line.startswith("✓ reproduced: ours 10.02 mm, thesis 10 mm — t.good ")
+
+
+def test_summary_shows_no_unit_after_a_missing_value():
+    """A value that is not there prints as a dash alone: "ours —, thesis 0.08 m", never "— m"."""
+    claim = claims.Claim(id="t.none", source="Fig. 1", quantity="q", unit="m", thesis=0.08,
+                         tolerance={"rel": 0.01}, status="not-reproducible")
+    assert claim.summary().startswith("∅ not-reproducible: ours —, thesis 0.08 m — t.none ")
+    claim.thesis = None
+    assert claim.summary().startswith("∅ not-reproducible: ours —, thesis — — t.none ")
 
 
 def test_markdown_table_links_each_claim_and_folds_its_note(ledger_dir):
