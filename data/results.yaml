@@ -227,6 +227,19 @@ results:
     abs: 2.0e-05
   status: meets
   evidence: companion
+- id: r8.cascade.fig6_8.position_error
+  source: §6.4, Fig. 6.8 scenario
+  quantity: positioning error along the 1-57 deg LSPB, simulate_cascade (redesign)
+  unit: rad
+  kind: upper-bound
+  target: 0.001
+  ours: 0.00068
+  tolerance:
+    abs: 0
+  regression:
+    abs: 2.0e-05
+  status: meets
+  evidence: companion
 - id: r8.tick.worst
   source: Chapter 8, firmware in the loop
   quantity: worst control tick over every load measured (randomised hostile serial traffic, six seeds;

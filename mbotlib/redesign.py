@@ -35,6 +35,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import control as ct
 import numpy as np
@@ -46,6 +47,9 @@ from .data import scalar
 from .drive import Drive, DriveParameters, identified_parameters
 from .dynamics import mass_matrix, mean_joint_inertia
 from .kinematics import mbot
+
+if TYPE_CHECKING:
+    from . import simulation
 
 Array = NDArray[np.float64]
 
@@ -297,12 +301,13 @@ def overshoot_and_settling(time: ArrayLike, error: ArrayLike, step: ArrayLike,
     return overshoot, settling
 
 
-def simulated_step(design: Design, drive: Drive, counts: int, start: float = 0.0,
-                   duration: float = 0.3) -> tuple[Array, Array]:
-    """A step of ``counts`` sensor counts from rest at ``start`` counts, the redesign's loop in
+def step_response(design: Design, drive: Drive, counts: int, start: float = 0.0,
+                  duration: float = 0.3) -> simulation.CascadeResponse:
+    """A step of ``counts`` sensor counts from rest at ``start`` counts, the design's loop in
     :func:`mbotlib.simulation.simulate_cascade`: the drive with its friction and stiction, the
-    14-bit angle, the estimate, the error in counts, the 5 V supply with anti-windup, the
-    200 µs delay and the friction feed-forward.  -> (time [s], angle minus target [counts])."""
+    14-bit angle, the estimate, the 5 V supply with anti-windup, the 200 µs delay, and the
+    design's error in counts and friction feed-forward (the redesign's; the thesis's D1/D2 of
+    Eq. (101)-(102) has neither)."""
     from . import simulation
 
     count = 2 * math.pi / 2**SENSOR_BITS
@@ -310,11 +315,16 @@ def simulated_step(design: Design, drive: Drive, counts: int, start: float = 0.0
     actuator = simulation.Actuator(_supply(), delay=COMPUTE_DELAY,
                                    friction_voltage=design.friction_voltage)
     target = (start + counts) * count
-    t = np.array([0.0, duration])
-    response = simulation.simulate_cascade(drive, design.cascade(), t, np.full(2, target),
-                                           sensor=sensor, actuator=actuator, friction=True,
-                                           theta0=start * count)
-    return response.time, (response.theta - target) / count
+    return simulation.simulate_cascade(drive, design.cascade(), np.array([0.0, duration]),
+                                       np.full(2, target), sensor=sensor, actuator=actuator,
+                                       friction=True, theta0=start * count)
+
+
+def simulated_step(design: Design, drive: Drive, counts: int, start: float = 0.0,
+                   duration: float = 0.3) -> tuple[Array, Array]:
+    """:func:`step_response` -> (time [s], angle minus target [counts])."""
+    response = step_response(design, drive, counts, start, duration)
+    return response.time, (response.theta - response.theta_ref) / (2 * math.pi / 2**SENSOR_BITS)
 
 
 # --- fixed point ------------------------------------------------------------------------

@@ -20,7 +20,7 @@ output delay, and exactly the reference its streamed segments produce
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -38,7 +38,7 @@ from .firmware import (
     sensor_counts,
     sub_counts_per_turn,
 )
-from .sim import PLANT_STEP, ScriptRun, Trace
+from .sim import PLANT_STEP, ScriptRun, Trace, harness_drives
 
 Array = NDArray[np.float64]
 
@@ -263,27 +263,24 @@ def firmware_loop(drive: Drive, reference: StreamReference, theta0: float,
                   compute_delay: float, duration: float | None = None,
                   step: float = PLANT_STEP, ideal_sensor: bool = False,
                   controller: str = "redesign") -> simulation.CascadeResponse:
-    """The firmware's loop in Python (:func:`mbotlib.simulation.simulate_cascade`): its
-    coefficients, filter, anti-windup, 5 V supply, 14-bit sensor and delay, the drive model
+    """The firmware's loop in Python (:func:`mbotlib.simulation.simulate_cascade`): the
+    ``controller`` build's design (:func:`firmware_cascade`; the redesign's error in whole counts
+    and friction feed-forward too), anti-windup, 5 V supply, 14-bit sensor and delay, the drive
     with friction, on the reference its segments produce; floating point throughout.
-    ``ideal_sensor``: the exact angle and speed instead of the 14-bit angle and the §5.4
-    estimate from it (to tell the two causes of tracking error apart).  ``controller``: the
-    build's design (:func:`firmware_cascade`); the redesign's rounding of the position error to
-    whole counts is not modelled here."""
-    t = reference.time
+    ``ideal_sensor``: the exact angle and speed (to tell the two causes of tracking error apart)."""
+    design = _design(controller)
+    t, theta, omega = reference.time, reference.theta, reference.omega
     if duration is not None:
         extra = max(0, int(round((duration - t[-1]) / outer_period())))
         t = np.concatenate([t, t[-1] + outer_period() * np.arange(1, extra + 1)])
-        theta = np.concatenate([reference.theta, np.full(extra, reference.theta[-1])])
-        omega = np.concatenate([reference.omega, np.zeros(extra)])
-    else:
-        theta, omega = reference.theta, reference.omega
-    sensor = (simulation.Sensor() if ideal_sensor else
-              simulation.Sensor(sensor_resolution(), firmware_velocity_filter(controller)))
-    actuator = simulation.Actuator(SUPPLY_VOLTAGE, anti_windup=True, delay=compute_delay)
-    return simulation.simulate_cascade(drive, firmware_cascade(controller), t, theta, omega,
-                                       feedforward=True, sensor=sensor, actuator=actuator,
-                                       friction=True, theta0=theta0, step=step)
+        theta = np.concatenate([theta, np.full(extra, theta[-1])])
+        omega = np.concatenate([omega, np.zeros(extra)])
+    sensor = (simulation.Sensor() if ideal_sensor else simulation.Sensor(
+        sensor_resolution(), design.filter, error_in_counts=design.error_in_counts))
+    actuator = simulation.Actuator(SUPPLY_VOLTAGE, delay=compute_delay,
+                                   friction_voltage=design.friction_voltage)  # anti-windup on
+    return simulation.simulate_cascade(drive, design.cascade(), t, theta, omega, sensor=sensor,
+                                       actuator=actuator, friction=True, theta0=theta0, step=step)
 
 
 # --- the two halves, each against its model --------------------------------------------
@@ -348,8 +345,7 @@ def step_settling(start_deg: ArrayLike, target_deg: ArrayLike, duration: float =
     if start.shape != (6,) or target.shape != (6,):
         raise ValueError("start_deg and target_deg are six joint angles each")
     run = sim.run_script([protocol.all_joints_command(target) + "\n"], pose=start.tolist(),
-                         trace=True,
-                         quiet_ms=duration * 1e3, controller=controller, drives=drives)
+                         trace=True, quiet_ms=duration * 1e3, controller=controller, drives=drives)
     assert run.trace is not None
     count = sensor_resolution()
     error = (run.trace.theta - np.radians(target)) / count
@@ -402,8 +398,7 @@ def random_step(kind: str, rng: np.random.Generator
 
 @dataclass(frozen=True)
 class Tracking:
-    """Joint 1 following the Fig. 6.8 LSPB on the firmware in the loop: the sampling instants from
-    the stream's first sample [s], the plant angle and the set path there [rad]."""
+    """Joint 1 along the Fig. 6.8 LSPB: times from the stream's start [s], angle, set path [rad]."""
 
     time: Array
     theta: Array
@@ -414,27 +409,40 @@ class Tracking:
         return self.set_path - self.theta
 
 
-def fig_6_8_tracking(controller: str = "redesign", duration: float = 1.0, points: int = 40,
-                     hold: float = 0.1, dwell: float = 0.5) -> Tracking:
-    """§6.4's test (Fig. 6.8): joint 1 from 1° to 57° (``lspb_test_hw``) along an LSPB of
-    ``duration`` streamed as ``points`` G7 segments after a ``hold``, then a ``dwell``; run in the
-    harness's deterministic mode (:func:`stream_script_run`)."""
+def _fig_6_8_stream(duration: float, points: int, hold: float, dwell: float
+                    ) -> tuple[Array, Array, Callable[[Array], Array]]:
+    """§6.4's test as streamed: knot times [s], knots [deg], the set path (time [s] -> [rad])."""
     from ..data import scalar
     from ..trajectory import lspb
 
-    start_deg, end_deg = (float(v) for v in np.asarray(scalar("lspb_test_hw").value))
-    t_knots, knots = stream_knots(duration, math.radians(start_deg), math.radians(end_deg),
-                                  points, t_hold=hold)
-    lspb_start, lspb_duration = t_knots[1], t_knots[-1] - t_knots[1]
+    start, end = (math.radians(float(v)) for v in np.asarray(scalar("lspb_test_hw").value))
+    t_knots, knots = stream_knots(duration, start, end, points, t_hold=hold)
+    t0, length = t_knots[1], t_knots[-1] - t_knots[1]
     t_knots, knots = np.append(t_knots, t_knots[-1] + dwell), np.append(knots, knots[-1])
-    knots_deg = np.degrees(knots)
-    run = stream_script_run(t_knots, knots_deg, [start_deg, 0, 0, 0, 0, 0],
-                            controller=controller)
+    return t_knots, np.degrees(knots), lambda t: lspb(start, end, length, np.clip(
+        t - t0, 0, length)).position[:, 0]
+
+
+def fig_6_8_tracking(controller: str = "redesign", duration: float = 1.0, points: int = 40,
+                     hold: float = 0.1, dwell: float = 0.5) -> Tracking:
+    """§6.4's test (Fig. 6.8), deterministic (:func:`stream_script_run`): joint 1 from 1° to 57°,
+    an LSPB of ``duration`` in ``points`` G7 segments, a ``hold`` before it, a ``dwell`` after."""
+    t_knots, knots_deg, path = _fig_6_8_stream(duration, points, hold, dwell)
+    pose = [float(knots_deg[0]), 0, 0, 0, 0, 0]
+    run = stream_script_run(t_knots, knots_deg, pose, controller=controller)
     assert run.trace is not None
     response = fil_response(run.trace, 1, model_timing=False)  # (the plant's angle only)
-    reference = stream_reference(response.start_counts, knots_deg, t_knots)
-    window = response.time <= reference.time[-1]
-    t = response.time[window]
-    path = lspb(math.radians(start_deg), math.radians(end_deg), lspb_duration,
-                np.clip(t - lspb_start, 0, lspb_duration)).position[:, 0]
-    return Tracking(t, response.theta[window], path)
+    window = response.time <= stream_reference(response.start_counts, knots_deg, t_knots).time[-1]
+    return Tracking(response.time[window], response.theta[window], path(response.time[window]))
+
+
+def fig_6_8_cascade(controller: str = "redesign", delay: float = redesign.COMPUTE_DELAY
+                    ) -> Tracking:
+    """:func:`fig_6_8_tracking` in :func:`firmware_loop` (``simulate_cascade``) at the outer-loop
+    samples: joint 1's drive from rest at 1°, the DAC update ``delay`` [s] after the sample."""
+    t_knots, knots_deg, path = _fig_6_8_stream(1.0, 40, 0.1, 0.5)
+    theta0 = math.radians(knots_deg[0])
+    reference = stream_reference(round(theta0 / sensor_resolution()), knots_deg, t_knots)
+    loop = firmware_loop(harness_drives()[0], reference, theta0, delay, controller=controller)
+    theta = loop.theta[np.round(reference.time / PLANT_STEP).astype(int)]
+    return Tracking(reference.time, theta, path(reference.time))
