@@ -79,20 +79,13 @@ def _texts(path: Path) -> list[tuple[str, str]]:
             if cell.cell_type == "markdown"]
 
 
-#: Chapter 8 links its references in its own change; until then it is expected to fail
-#: (strict: once it passes, this mark must go).
-PENDING = {"ch08_controller_redesign.ipynb"}
-
-
 def _paths() -> list[Path]:
     return sorted([*ROOT.glob("notebooks/*.ipynb"), *ROOT.glob("book/*.ipynb"),
                    *ROOT.glob("book/*.md")])
 
 
 def _sources() -> list[object]:
-    return [pytest.param(p, id=str(p.relative_to(ROOT)),
-                         marks=[pytest.mark.xfail(strict=True, reason="Chapter 8 pending")]
-                         if p.name in PENDING else []) for p in _paths()]
+    return [pytest.param(p, id=str(p.relative_to(ROOT))) for p in _paths()]
 
 
 def test_the_scan_finds_plain_references_and_passes_links():
