@@ -86,14 +86,18 @@ debs:
 	    DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing; \
 	fi
 
-# uv (pinned in requirements.txt, installed by the venv's pip) installs the pinned packages: it
-# downloads them in parallel (the venv in about 25 s, against 95 s with pip) and compiles their
-# bytecode as pip does; --system-certs: the certificates pip is given are the system's.
+# uv (pinned in requirements.txt, installed by the venv's pip) installs the pinned packages:
+# parallel downloads (the venv in about 40 s, against 95 s with pip), bytecode compiled as pip
+# does.  It trusts the system's certificates and is given pip's PIP_CERT and PIP_INDEX_URL; if it
+# still cannot install them (say, an index set only in pip's configuration files), pip does.
 UV := $(VENV)/bin/uv pip install --python $(PY) --system-certs
 $(STAMP): requirements.txt pyproject.toml
 	python3 -m venv $(VENV)
 	$(VENV)/bin/pip install -q $$(grep '^uv==' requirements.txt)
-	$(UV) --compile-bytecode -r requirements.txt
+	env $${PIP_CERT:+SSL_CERT_FILE="$$PIP_CERT"} $${PIP_INDEX_URL:+UV_DEFAULT_INDEX="$$PIP_INDEX_URL"} \
+	    $(UV) --compile-bytecode -r requirements.txt || { \
+	    echo "make venv: uv could not install requirements.txt (above); pip installs it"; \
+	    $(VENV)/bin/pip install --progress-bar off -r requirements.txt; }
 	$(UV) -q --no-deps --no-build-isolation -e .
 	touch $@
 
