@@ -25,6 +25,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.spatial import cKDTree
 from scipy.spatial.transform import Rotation
 
+from ._arrays import float_array
 from .transforms import is_rigid_transform, rp_to_trans, transform_points
 
 Array = NDArray[np.float64]
@@ -42,8 +43,8 @@ class RegistrationError(ValueError):
 
 def _points(name: str, points: ArrayLike) -> Array:
     try:
-        array = np.asarray(points, dtype=float)
-    except (TypeError, ValueError):
+        array = float_array(points, name)
+    except (TypeError, ValueError):  # (a string, None, a ragged list)
         raise RegistrationError(f"{name} must be an array of numbers") from None
     if array.ndim < 2 or array.shape[-1] != 3:
         raise RegistrationError(f"{name} must be an (N, 3) array of points (or a batch "
@@ -182,7 +183,7 @@ def fre(transform: ArrayLike, model: ArrayLike, target: ArrayLike) -> Array | fl
 def tre(transform: ArrayLike, true_transform: ArrayLike, points: ArrayLike) -> Array:
     """The target registration error ``|T r − T_true r|`` at target points ``r``
     (``(3,)`` or ``(M, 3)`` in the model frame); batched over the transforms."""
-    points = np.asarray(points, dtype=float)
+    points = float_array(points, "points")
     if points.shape[-1:] != (3,) or not np.all(np.isfinite(points)):
         raise RegistrationError(f"target points must be finite, shape (3,) or (M, 3), "
                                 f"got shape {points.shape}")
@@ -193,8 +194,8 @@ def tre(transform: ArrayLike, true_transform: ArrayLike, points: ArrayLike) -> A
 def rotation_error(rotation: ArrayLike, true_rotation: ArrayLike) -> Array | float:
     """The angle [rad] of the rotation ``R Rₜᵀ`` between an estimated and the true rotation
     (``(3, 3)`` or batched ``(..., 3, 3)``)."""
-    relative = np.asarray(rotation, dtype=float) @ np.swapaxes(
-        np.asarray(true_rotation, dtype=float), -1, -2)
+    relative = float_array(rotation, "rotation") @ np.swapaxes(
+        float_array(true_rotation, "true_rotation"), -1, -2)
     if relative.ndim == 2:
         return float(Rotation.from_matrix(relative).magnitude())
     angles = Rotation.from_matrix(relative.reshape(-1, 3, 3)).magnitude()
@@ -206,7 +207,7 @@ def expected_fre(fle: ArrayLike, n: int) -> Array | float:
     ``<FRE²> = (1 − 2/n) <FLE²>`` (Fitzpatrick, West & Maurer 1998)."""
     if n < 3:
         raise RegistrationError(f"{n} fiducials; a rigid registration needs at least 3")
-    out = np.sqrt(1.0 - 2.0 / n) * np.asarray(fle, dtype=float)
+    out = np.sqrt(1.0 - 2.0 / n) * float_array(fle, "fle")
     return float(out) if out.ndim == 0 else out
 
 
@@ -226,7 +227,7 @@ def expected_tre(fiducials: ArrayLike, points: ArrayLike, fle: float) -> Array |
     fiducials = _points("fiducials", fiducials)
     if fiducials.ndim != 2:
         raise RegistrationError(f"fiducials must be one (N, 3) set, got {fiducials.shape}")
-    points = np.asarray(points, dtype=float)
+    points = float_array(points, "points")
     if points.shape[-1:] != (3,) or not np.all(np.isfinite(points)):
         raise RegistrationError(f"target points must be finite, shape (3,) or (M, 3), "
                                 f"got shape {points.shape}")

@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ._arrays import float_array
 from .control import Cascade
 from .drive import Drive
 from .kinematics import MDHModel, fkine, jacobian, mbot
@@ -39,8 +40,8 @@ def helix(center: ArrayLike, radius: float, rise: float, angular_speed: float, t
     """The §6.3 "wave-like" path: a circle of ``radius`` about ``center`` in a plane parallel to
     x–y, traversed at ``angular_speed``, while z rises by ``rise`` per turn.  The path starts on
     the +x side of the circle; ``t`` beyond the last turn holds the end point."""
-    center = np.asarray(center, dtype=float)
-    t = np.asarray(t, dtype=float)
+    center = float_array(center, "center")
+    t = float_array(t, "t")
     end = 2 * np.pi * turns / angular_speed
     tc = np.clip(t, 0.0, end)
     phi = angular_speed * tc

@@ -52,8 +52,8 @@ def _duration(tf: float) -> float:
     return float(tf)
 
 
-def _joints(*values: ArrayLike) -> list[Array]:
-    arrays = [np.atleast_1d(float_array(v, "joint values")) for v in values]
+def _joints(**values: ArrayLike) -> list[Array]:
+    arrays = [np.atleast_1d(float_array(v, name)) for name, v in values.items()]
     shape = np.broadcast_shapes(*(a.shape for a in arrays))
     if len(shape) != 1:
         raise TrajectoryError(f"joint values must be scalars or 1-D, got shape {shape}")
@@ -72,7 +72,8 @@ def cubic_coefficients(theta0: ArrayLike, thetaf: ArrayLike, tf: float,
     ``−(θ̇f − θ̇0)/tf²`` (see the ledger, ``ch2.traj.eq43``).
     """
     tf = _duration(tf)
-    theta0, thetaf, thetad0, thetadf = _joints(theta0, thetaf, thetad0, thetadf)
+    theta0, thetaf, thetad0, thetadf = _joints(theta0=theta0, thetaf=thetaf, thetad0=thetad0,
+                                               thetadf=thetadf)
     delta = thetaf - theta0
     a2 = 3.0 * delta / tf**2 - 2.0 * thetad0 / tf - thetadf / tf
     a3 = -2.0 * delta / tf**3 + (thetadf + thetad0) / tf**2
@@ -103,7 +104,8 @@ def quintic(theta0: ArrayLike, thetaf: ArrayLike, tf: float, t: ArrayLike,
     """A quintic meeting position, velocity and acceleration at both ends (Craig (7.19))."""
     tf = _duration(tf)
     t = _times(t, 0.0, tf)
-    p0, pf, v0, vf, a0, af = _joints(theta0, thetaf, thetad0, thetadf, thetadd0, thetaddf)
+    p0, pf, v0, vf, a0, af = _joints(theta0=theta0, thetaf=thetaf, thetad0=thetad0,
+                                     thetadf=thetadf, thetadd0=thetadd0, thetaddf=thetaddf)
     delta = pf - p0
     coefficients = np.stack([
         p0, v0, a0 / 2,
@@ -175,7 +177,7 @@ def lspb(theta0: ArrayLike, thetaf: ArrayLike, tf: float, t: ArrayLike,
     """
     tf = _duration(tf)
     t = _times(t, 0.0, tf)
-    theta0, thetaf = _joints(theta0, thetaf)
+    theta0, thetaf = _joints(theta0=theta0, thetaf=thetaf)
     delta = thetaf - theta0
     distance = np.abs(delta)
     if velocity is None:

@@ -65,7 +65,7 @@ def is_rigid_transform(transform: ArrayLike, atol: float = 1e-9) -> NDArray[np.b
     One matrix (an array, or nested lists as ``ndarray.tolist()`` gives) is checked on
     plain floats and answers a ``bool``; a batch ``(..., 4, 4)`` is checked on arrays.
     """
-    if type(transform) is not list:
+    if type(transform) is not list or not all(type(x) is float for row in transform for x in row):
         transform = float_array(transform, "transform")
         if transform.shape != (4, 4):
             return _rigid(np.moveaxis(transform, (-2, -1), (0, 1)), atol,
