@@ -3,15 +3,30 @@ and 6, the use case of Appendix B) run its D1/D2 (``controller="thesis"``) and c
 running firmware says so; Appendix C, on the protocol, says which build it runs."""
 
 import ast
+import inspect
 import json
 from pathlib import Path
 
 import pytest
 
+from mbotlib.controller import fil, sim, traffic
+
 ROOT = Path(__file__).resolve().parent.parent
 THESIS_PAGES = ("ch05_prototype", "ch06_results", "appB_use_case")
-#: The calls that start the firmware; each defaults to the redesign.
-FIRMWARE_CALLS = ("Simulator", "tick_under_hostile_traffic")
+#: What builds, starts or models a firmware build: every function or class of the controller
+#: layer that takes a ``controller`` (each defaults to the redesign).
+FIRMWARE_MEMBERS = {name: member for module in (fil, sim, traffic)
+                    for name, member in vars(module).items()
+                    if (inspect.isfunction(member)
+                        or (inspect.isclass(member) and not issubclass(member, Exception)))
+                    and member.__module__ == module.__name__
+                    and "controller" in inspect.signature(member).parameters}
+FIRMWARE_CALLS = set(FIRMWARE_MEMBERS)
+
+
+def test_the_firmware_calls_are_found():
+    assert {"Simulator", "tick_under_hostile_traffic", "run_script", "firmware_loop",
+            "fig_6_8_tracking", "step_settling"} <= FIRMWARE_CALLS
 
 
 def _cells(name, kind):
@@ -26,6 +41,11 @@ def _calls(name):
             func = node.func
             called = func.attr if isinstance(func, ast.Attribute) else getattr(func, "id", "")
             keywords = {k.arg: k.value for k in node.keywords}
+            if called in FIRMWARE_CALLS and "controller" not in keywords:
+                position = list(inspect.signature(FIRMWARE_MEMBERS[called]).parameters).index(
+                    "controller")
+                if position < len(node.args):
+                    keywords["controller"] = node.args[position]
             yield called, keywords, code
 
 
@@ -37,8 +57,7 @@ def _literal(node):
 def test_a_page_that_reproduces_the_thesis_runs_its_controller(name):
     calls = list(_calls(name))
     starts = [(called, kw) for called, kw, _ in calls if called in FIRMWARE_CALLS]
-    if name != "ch06_results":  # (Chapter 6 runs the firmware through mbotlib's replay)
-        assert starts, f"{name} starts no firmware"
+    assert starts, f"{name} runs no firmware"
     wrong = [called for called, kw in starts if _literal(kw.get("controller")) != "thesis"]
     assert wrong == [], f"{name}: {wrong} without controller=\"thesis\""
     other = [called for called, kw, _ in calls
