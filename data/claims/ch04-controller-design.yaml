@@ -613,11 +613,12 @@ claims:
     abs: 0.05
   status: deviates
   evidence: independent
-  cause: demonstrated
+  cause: not-found
   note: 'Depends on the discretization. A sampled loop (ZOH plant at 800 µs) crosses both 10 % and 90
     % at the first sample: python-control reports 0 (0.8 ms at best). The hybrid loop (continuous drive
     Eq. (87), $D_1$ sampling and holding - a Simulink model with a discrete controller) rises in 0.575
-    ms; the printed 0.5 ms is that, truncated (or read from the plot).'
+    ms, which truncates to the printed 0.5 ms. Cause not found: no loop gives 0.5 ms; tried the sampled
+    and the hybrid loop.'
 - id: ch4.digital.inner_settling
   source: §4.2.2, Fig. 4.16
   quantity: 'discrete velocity loop: settling time'
@@ -628,11 +629,11 @@ claims:
     abs: 0.1
   status: deviates
   evidence: independent
-  cause: demonstrated
+  cause: not-found
   note: No definition gives 1 ms. After the first-sample peak at 0.8 ms the response sits ~3 % high on
     the slow lag tail and enters the 2 % band at 10.6 ms (hybrid; sampled 11.2 ms); the 5 % band gives
-    1.4 ms (hybrid) / 1.6 ms (sampled). As for Fig. 4.10, the thesis read 'settled' where the fast transient
-    ends (~1 ms).
+    1.4 ms (hybrid) / 1.6 ms (sampled). The fast transient ends near 1 ms, where Fig. 4.10's settling
+    was also read. Cause not found; tried the 2 % and 5 % bands on the hybrid and the sampled loop.
 - id: ch4.digital.inner_overshoot
   source: §4.2.2, Fig. 4.16
   quantity: 'discrete velocity loop: overshoot'
