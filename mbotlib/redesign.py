@@ -141,7 +141,7 @@ def thesis_design() -> Design:
 
 
 def drive_for(load_inertia: float, params: DriveParameters | None = None) -> Drive:
-    """The drive model (Eq. (64)–(83)) with ``load_inertia`` [kg m²] at the joint and ``params``
+    """The drive of Eq. (76)–(87) with ``load_inertia`` [kg m²] at the joint and ``params``
     (by default the identified ones of Appendix A, Table 5.1)."""
     return Drive(identified_parameters() if params is None else params, load_inertia)
 

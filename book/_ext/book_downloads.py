@@ -93,8 +93,10 @@ def write_source_archive(root: Path, out: Path) -> tuple[str, str]:
         return f"{name}.tar.gz", "the files this book was built from, not a git checkout"
     commit = _git(root, "rev-parse", "--short=12", "HEAD")
     # A file whose time changed but not its content makes `stash create` fail until the
-    # index's file times are refreshed (as `git status` does).
-    _git(root, "update-index", "-q", "--refresh")
+    # index's file times are refreshed (as `git status` does; a read-only or locked index
+    # stays as it is).
+    subprocess.run(["git", "-C", str(root), "update-index", "-q", "--refresh"],
+                   capture_output=True, check=False)
     changes = _git(root, "stash", "create")
     untracked = _git(root, "ls-files", "--others", "--exclude-standard")
     name = f"mbot-book-{commit}" + ("-modified" if changes else "")

@@ -16,9 +16,10 @@ inline int32_t wrap_sub_counts(int32_t angle) {
 // On the raw sensor counts (the calibration offset is a constant and drops out of the
 // difference), in 16-bit arithmetic; velocity out in sub-counts per 800 us tick.  The first
 // difference is clamped to +-kVelocityCountsLimit counts per tick (30 rad/s: far beyond the
-// drives), so that every sum below fits an int16.  Filters: y += (x - y) / 2^kVelocityLowPassShift,
-// then the mean of the last kVelocityAverageLength values of y (summed as y / 4); both divisions
-// round to nearest (half up), so that the estimate has no bias.
+// drives), so that every sum below fits an int16.  Filters: y += (x - y) /
+// 2^kVelocityLowPassShift, then the mean of the last kVelocityAverageLength values of y (summed
+// as y / 2^kVelocityAverageShift); both divisions round to nearest (half up), so that the
+// estimate has no bias.
 struct VelocityEstimator {
   void reset(uint16_t counts) {
     previous_ = counts;
@@ -38,10 +39,10 @@ struct VelocityEstimator {
     // (shift 0: y = x; the rounding term (2^shift) / 2 is then 0)
     low_pass_ = static_cast<int16_t>(
         low_pass_ + ((difference - low_pass_ + ((1 << kVelocityLowPassShift) >> 1)) >> kVelocityLowPassShift));
-    const int16_t quarter =
+    const int16_t share =
         static_cast<int16_t>((low_pass_ + ((1 << kVelocityAverageShift) >> 1)) >> kVelocityAverageShift);
-    sum_ = static_cast<int16_t>(sum_ + quarter - window_[next_]);
-    window_[next_] = quarter;
+    sum_ = static_cast<int16_t>(sum_ + share - window_[next_]);
+    window_[next_] = share;
     next_ = static_cast<uint8_t>((next_ + 1) & (kVelocityAverageLength - 1));
     return sum_;
   }

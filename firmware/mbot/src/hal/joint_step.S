@@ -186,7 +186,7 @@ joint_body:
   add   r26, r30
   adc   r27, r31
   adiw  r26, WINDOW
-  ld    r24, X+                 ; the oldest y / 4 ...
+  ld    r24, X+                 ; the oldest y / 2^shift ...
   ld    r25, X
   st    X, r19                  ; ... replaced by the newest
   st    -X, r18
