@@ -79,7 +79,7 @@ results:
     abs: 0.01
   status: meets
   evidence: companion
-  note: '"No overshoot" (ζ = 1) held within the 1 % band the settling is measured in (Eq. (58)): an overshoot
+  note: '"No overshoot" (ζ = 1) held within the 1 % band the settling is measured in (Eq. {eq}`eq-58`): an overshoot
     smaller than that never leaves the band.'
 - id: r8.linear20.overshoot_outer
   source: §4.1, Eq. (62)

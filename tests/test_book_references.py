@@ -1,8 +1,9 @@
 """Every reference to an equation, figure or table in the book's prose is a link (``{eq}``,
-``{numref}``, ``{ref}``), not plain text: the markdown cells of the notebooks and the pages of
-``book/``.  Code, math and the link roles themselves are not prose.  A thesis figure that the
-book does not reproduce (``data/figures.yaml``: not-reproducible) has no target; it stays
-text and says it is the thesis's ("the thesis's Figure 5.2")."""
+``{numref}``, ``{ref}``), not plain text: the markdown cells of the notebooks, the pages of
+``book/`` and the notes of the ledger and the results that the book shows.  Code, math and the
+link roles themselves are not prose.  A thesis figure that the book does not reproduce
+(``data/figures.yaml``: not-reproducible) has no target; it stays text and says it is the
+thesis's ("the thesis's Figure 5.2")."""
 
 from __future__ import annotations
 
@@ -12,7 +13,7 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from mbotlib import figures
+from mbotlib import claims, figures, results
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -112,6 +113,13 @@ def test_references_are_links(path: Path) -> None:
     found = [f"{where}: {reference!r}" for where, text in _texts(path)
              for reference in plain_references(text)]
     assert not found, "plain-text references (make them {eq}/{numref} links):\n" + "\n".join(found)
+
+
+def test_the_notes_the_book_shows_link_their_references() -> None:
+    """The ledger's and the results' notes are shown in the report, the errata and Chapter 7."""
+    entries = [*claims.load_ledger().values(), *results.load_results().values()]
+    found = [f"{e.id}: {reference!r}" for e in entries for reference in plain_references(e.note)]
+    assert not found, "plain-text references in notes:\n" + "\n".join(found)
 
 
 #: A link with a title of its own: ``{ref}`Figure 2.3 <fig-2-3>```, ``{eq}`(2) <eq-2>```.

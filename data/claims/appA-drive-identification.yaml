@@ -13,8 +13,8 @@ claims:
   status: reproduced
   evidence: independent
   note: Least-squares slope of V on I over all 11 rows of Table A.1 (with intercept 0.084 V; standard
-    error 0.61 Ω). The first row (17.5 Ω) is an outlier the thesis kept. Table 5.1 and Eq. (87) use the
-    multimeter 10.9 Ω instead.
+    error 0.61 Ω). The first row (17.5 Ω) is an outlier the thesis kept. {numref}`table-5-1` and Eq. {eq}`eq-87`
+    use the multimeter 10.9 Ω instead.
 - id: appA.a2.inductance
   source: Appendix A.2, Table A.2
   quantity: armature inductance, mean of 17 readings
@@ -39,7 +39,7 @@ claims:
   note: Printed as the 'mean motor constant', but it is the least-squares slope of the back-EMF $V - R
     I$ against $\omega$ with the multimeter $R$ = 10.9 Ω (with $R$ = 11.517 Ω the slope is 0.0022999;
     the slope of $V$ alone is 0.0024054). The mean of the per-row $K_e$, 2.2809 × 10⁻³ V·s, is the value
-    Table 5.1 (2.28 × 10⁻³) and every later computation use.
+    {numref}`table-5-1` (2.28 × 10⁻³) and every later computation use.
 - id: appA.a4.motor_viscous
   source: Appendix A.4, Fig. A.7.3
   quantity: motor viscous friction B_M
@@ -159,8 +159,8 @@ claims:
     rel: 0
   status: not-reproducible
   evidence: input
-  note: Marked in Table 5.1 as an estimate from similar motor datasheets; no measurement in Appendix A.
-    It enters our parameter set as printed.
+  note: Marked in {numref}`table-5-1` as an estimate from similar motor datasheets; no measurement in
+    Appendix A. It enters our parameter set as printed.
 - id: appA.t51.B_D
   source: Table 5.1
   quantity: drive viscous friction B_D
@@ -217,8 +217,8 @@ claims:
   status: deviates
   evidence: independent
   cause: demonstrated
-  note: 'Table 5.1''s 214.28 is the nominal ratio (1500/7 = 214.2857), not a measurement. The ratio of
-    Table A.4''s two speed columns is 198.2 ± 1.0 (rows 195-201), 7.5 % lower: either the motor-shaft
+  note: '{numref}`table-5-1`''s 214.28 is the nominal ratio (1500/7 = 214.2857), not a measurement. The
+    ratio of Table A.4''s two speed columns is 198.2 ± 1.0 (rows 195-201), 7.5 % lower: either the motor-shaft
     speed estimated as $(V - R I)/k_m$ is 8 % low under the gear train''s load ($R$ and $k_m$ come from
     the free-running motor), or the gearbox is not the nominal one. Chapter 4 and our model use the nominal
     ratio.'
@@ -243,8 +243,8 @@ claims:
     abs: 0.1
   status: reproduced
   evidence: input
-  note: Table 5.1 takes the multimeter reading of A.1 (method 1), not the 11.517 Ω slope of Table A.1
-    (which would print 1.15E+01). Our parameter set takes it too, as Eq. (87) requires.
+  note: '{numref}`table-5-1` takes the multimeter reading of A.1 (method 1), not the 11.517 Ω slope of
+    Table A.1 (which would print 1.15E+01). Our parameter set takes it too, as Eq. {eq}`eq-87` requires.'
 - id: appA.t51.tau_M_stic
   source: Table 5.1
   quantity: motor stiction τ_MStic
@@ -305,8 +305,8 @@ claims:
     9.65; with $R_a$ from the Table A.1 slope 8.99; with $k_m$ from the A.3 slope 8.97; with the gear
     ratio Table A.4 implies 9.79; Table A.4''s speed-voltage line at 5 V 9.67 rad/s. 7.60 rad/s needs
     4.25 V at the motor on the model (3.98 V on Table A.4''s line), i.e. 0.75-1.0 V lost before the motor;
-    the thesis names no driver IC and publishes no voltage at the motor under drive (Fig. 4.4''s measured
-    5 V responses are not published), so that loss cannot be tested.'
+    the thesis names no driver IC and publishes no voltage at the motor under drive ({numref}`fig-4-4`''s
+    measured 5 V responses are not published), so that loss cannot be tested.'
 - id: appA.t51.encoder_resolution
   source: Table 5.1
   quantity: max encoder resolution

@@ -27,16 +27,16 @@ claims:
   status: deviates
   evidence: independent
   cause: not-found
-  note: 'No pose gives 0.88 mN·m with Table 2.2: link 5 (11.72 g, centre 17.1 mm from the joint-5 axis)
-    alone reaches 1.97 mN·m and links 5 and 6 together 1.69 mN·m; sweeps of $q_5$ give 0 (others at zero),
-    0.73 (ready pose) and 1.69 mN·m ($q_2$ = 90°). The value does not depend on the reconstructed $d_5$
-    (axis 5 passes through the wrist) nor on the products of inertia. Cause not found. Tried: the centres
-    of mass of links 5 and 6 read in the neighbouring link frames ($\{i-1\}$ or $\{i+1\}$ at the zero
-    pose) and in the standard-DH frames (`dynamics.with_com_frame`), each swept over 60,000 random poses,
-    the Fig. 2.3 grid ($q_2$, $q_5$) and $q_5$ at the ready pose: 1.81, 1.71 and 0.70 mN·m for every one
-    of them (the MDH reading: 1.69, 1.69, 0.73). No frame convention brings the maximum near 0.88 mN·m;
-    the only sweeps below it hold the lever near vertical (the ready pose), which is not a maximum over
-    the plotted range.'
+  note: 'No pose gives 0.88 mN·m with {numref}`tab-2-2`: link 5 (11.72 g, centre 17.1 mm from the joint-5
+    axis) alone reaches 1.97 mN·m and links 5 and 6 together 1.69 mN·m; sweeps of $q_5$ give 0 (others
+    at zero), 0.73 (ready pose) and 1.69 mN·m ($q_2$ = 90°). The value does not depend on the reconstructed
+    $d_5$ (axis 5 passes through the wrist) nor on the products of inertia. Cause not found. Tried: the
+    centres of mass of links 5 and 6 read in the neighbouring link frames ($\{i-1\}$ or $\{i+1\}$ at the
+    zero pose) and in the standard-DH frames (`dynamics.with_com_frame`), each swept over 60,000 random
+    poses, the {numref}`fig-2-3` grid ($q_2$, $q_5$) and $q_5$ at the ready pose: 1.81, 1.71 and 0.70
+    mN·m for every one of them (the MDH reading: 1.69, 1.69, 0.73). No frame convention brings the maximum
+    near 0.88 mN·m; the only sweeps below it hold the lever near vertical (the ready pose), which is not
+    a maximum over the plotted range.'
 - id: ch2.inertia.m11_variation
   source: §2.8.4, Fig. 2.4
   quantity: variation (max - min) of M11 over q2, q3 in ±2π/3 (other joints 0)
@@ -50,9 +50,10 @@ claims:
   cause: not-found
   note: Ours is 6.8 % above the printed value with $d_5$ = 60 mm (it would match at $d_5$ of about 55.6
     mm); the variation grows with $d_5$. The printed pair (variation, factor) is, however, inconsistent
-    with Tables 2.2-2.3 as a whole (see {claim}`ch2.inertia.m11_factor`), so the gap is not taken as evidence
-    about $d_5$. A constant added to $M_{11}$ (the reflected rotor of drive 1, tested at {claim}`ch2.inertia.m11_factor`)
-    leaves the variation unchanged, so it cannot explain the gap either; cause not found.
+    with {numref}`Tables %s <tab-2-2>`–{numref}`%s <tab-2-3>` as a whole (see {claim}`ch2.inertia.m11_factor`),
+    so the gap is not taken as evidence about $d_5$. A constant added to $M_{11}$ (the reflected rotor
+    of drive 1, tested at {claim}`ch2.inertia.m11_factor`) leaves the variation unchanged, so it cannot
+    explain the gap either; cause not found.
 - id: ch2.inertia.m11_factor
   source: §2.8.4, Fig. 2.4
   quantity: variation factor of M11 (max/min) over the same grid
@@ -67,12 +68,13 @@ claims:
   note: '''Variation factor'' read as max/min, as in the Robotics Toolbox book [16] the thesis follows.
     Our $M_{11}$ falls to 4.6 × 10⁴ g·mm² when the arm folds towards the joint-1 axis, giving a factor
     of about 8. The printed factor 1.986 with the printed variation 3.12 × 10⁵ implies $M_{11}$ between
-    3.16 × 10⁵ and 6.28 × 10⁵ g·mm², a floor of about 3 × 10⁵ g·mm² that no combination of the Table 2.2-2.3
-    links provides. Tested: the rotor of drive 1 reflected through the gear ratio, $K_r^2 J_m$ = 1.148
-    × 10⁶ g·mm² with Table 5.1''s $J_m$ and $K_r$, gives a factor of 1.279 (variation unchanged); the
-    printed factor needs a constant of 2.92 × 10⁵ g·mm², a rotor of 6.4 × 10⁻⁹ kg·m², a quarter of Table
-    5.1''s estimated 2.5 × 10⁻⁸. Cause not found: tried the as-printed products of inertia, the reflected
-    rotor, and $d_5$ (which moves the variation, not the floor).'
+    3.16 × 10⁵ and 6.28 × 10⁵ g·mm², a floor of about 3 × 10⁵ g·mm² that no combination of the links of
+    {numref}`Tables %s <tab-2-2>`–{numref}`%s <tab-2-3>` provides. Tested: the rotor of drive 1 reflected
+    through the gear ratio, $K_r^2 J_m$ = 1.148 × 10⁶ g·mm² with {numref}`table-5-1`''s $J_m$ and $K_r$,
+    gives a factor of 1.279 (variation unchanged); the printed factor needs a constant of 2.92 × 10⁵ g·mm²,
+    a rotor of 6.4 × 10⁻⁹ kg·m², a quarter of {numref}`table-5-1`''s estimated 2.5 × 10⁻⁸. Cause not found:
+    tried the as-printed products of inertia, the reflected rotor, and $d_5$ (which moves the variation,
+    not the floor).'
 - id: ch2.inertia.conclusion_floor
   source: §7.2
   quantity: the conclusion's 'largest inertia variation' 3.1676 × 10⁵ g·mm², read as min(M11) = variation/(factor
@@ -88,8 +90,9 @@ claims:
     = max - min and ''factor'' = max/min, the §2.8.4 pair gives $\min M_{11}$ = 3.12 × 10⁵/(1.986 - 1)
     = 3.1643 × 10⁵ g·mm², within 0.1 % of the conclusion''s 3.1676 × 10⁵ (exact for an unrounded variation
     of 3.1233 × 10⁵). The conclusion''s ''largest inertia variation'' therefore equals, to 0.1 %, the
-    floor that the §2.8.4 pair implies, not a variation; Tables 2.2-2.3 give a minimum $M_{11}$ of 4.6
-    × 10⁴ g·mm² ({claim}`ch2.inertia.m11_factor`), so the floor itself is not reproduced.'
+    floor that the §2.8.4 pair implies, not a variation; {numref}`Tables %s <tab-2-2>`–{numref}`%s <tab-2-3>`
+    give a minimum $M_{11}$ of 4.6 × 10⁴ g·mm² ({claim}`ch2.inertia.m11_factor`), so the floor itself
+    is not reproduced.'
 - id: ch2.inertia.m22_mean
   source: §4.1.3
   quantity: mean link-2 inertia M22 over the first-octant workspace
@@ -104,8 +107,8 @@ claims:
   note: 'Units slip: the mean of $M_{22}$ over the first-octant workspace is 2.44 × 10⁻⁴ kg·m² = 2.44
     × 10⁵ g·mm² (with $d_5$ = 60 mm), and $M_{22}$ never exceeds 3.6 × 10⁻⁴ kg·m² anywhere in that workspace.
     The printed 2.3918 × 10⁻³ kg·m² is 2.3918 × 10⁵ g·mm² converted with 10⁻⁸ instead of 10⁻⁹. The slip
-    propagates into $J_t$ and Eq. (87) (Chapter 4). Depends on the reconstructed $d_5$ (the $d_5$ reconstruction
-    used this value read as 2.3918 × 10⁻⁴).'
+    propagates into $J_t$ and Eq. {eq}`eq-87` (Chapter 4). Depends on the reconstructed $d_5$ (the $d_5$
+    reconstruction used this value read as 2.3918 × 10⁻⁴).'
 - id: ch2.traj.eq40
   source: Eq. (40)
   quantity: cubic coefficient a0 from θ(0) = θ0
@@ -151,7 +154,7 @@ claims:
   evidence: independent
   cause: demonstrated
   note: 'Sign typo: solving the four boundary conditions gives $a_3 = -2 (\theta_f - \theta_0)/t_f^3 +
-    (\dot\theta_f + \dot\theta_0)/t_f^2$ (Craig, Eq. 7.11). The printed $-(\dot\theta_f - \dot\theta_0)/t_f^2$
+    (\dot\theta_f + \dot\theta_0)/t_f^2$ (Craig''s (7.11)). The printed $-(\dot\theta_f - \dot\theta_0)/t_f^2$
     agrees only when $\dot\theta_f = -\dot\theta_0$, e.g. rest-to-rest motion; with the printed $a_3$
     the end velocity comes out as $-5 \dot\theta_f$ instead of $\dot\theta_f$.'
 - id: ch2.inertia.tensors_physical
@@ -179,8 +182,8 @@ claims:
     abs: 0
   status: reproduced
   evidence: independent
-  note: Eq. (35) sign convention for the products; the opposite reading (the table as the tensor) is physical
-    too (printed in the cell).
+  note: Eq. {eq}`eq-35` sign convention for the products; the opposite reading (the table as the tensor)
+    is physical too (printed in the cell).
 - id: ch2.gravity.largest_joint
   source: §2.8.3, p. 21
   quantity: the joint with the largest gravity torque over 60,000 random poses with joints in ±2π/3 ('The

@@ -258,8 +258,9 @@ claims:
   status: deviates
   evidence: independent
   cause: demonstrated
-  note: 'Typo: the third term is printed $s_6^2 k_1$; expanding $P_x s_6 + P_y c_6$ with Eq. (16)-(17)
-    gives $c_6^2 k_1$, which is what makes the printed result Eq. (18), $P_x s_6 + P_y c_6 = k_1$, true.'
+  note: 'Typo: the third term is printed $s_6^2 k_1$; expanding $P_x s_6 + P_y c_6$ with Eq. {eq}`eq-16`-{eq}`eq-17`
+    gives $c_6^2 k_1$, which is what makes the printed result Eq. {eq}`eq-18`, $P_x s_6 + P_y c_6 = k_1$,
+    true.'
 - id: ch2.ik.eq18
   source: Eq. (16)-(18)
   quantity: Px s6 + Py c6 with k1 = d5 + a3 c4, k2 = a3 s4 c5
@@ -270,8 +271,8 @@ claims:
   tolerance: {}
   status: reproduced
   evidence: independent
-  note: Eq. (16) redefines $k_2 = a_3 s_4 c_5$, while Eq. (8) had $k_2 = a_3 s_4$; the same symbol carries
-    two meanings.
+  note: Eq. {eq}`eq-16` redefines $k_2 = a_3 s_4 c_5$, while Eq. {eq}`eq-8` had $k_2 = a_3 s_4$; the same
+    symbol carries two meanings.
 - id: ch2.ik.eq21_phi
   source: Eq. (19), (21)
   quantity: 'max |atan2(Px, Py) - atan(Py/Px)| (mod π) over the test poses, the identity printed in Eq.
@@ -288,7 +289,7 @@ claims:
   evidence: independent
   cause: demonstrated
   note: 'Notational slip: with $\mathrm{atan2}(y, x)$ as defined on p. 17, $\tan^{-1}(P_y/P_x)$ is $\mathrm{atan2}(P_y,
-    P_x)$, not $\mathrm{atan2}(P_x, P_y)$. The final formula of Eq. (21) nevertheless uses $\mathrm{atan2}(P_x,
+    P_x)$, not $\mathrm{atan2}(P_x, P_y)$. The final formula of Eq. {eq}`eq-21` nevertheless uses $\mathrm{atan2}(P_x,
     P_y)$ correctly (it follows from writing $P_x = \rho \sin\beta$, $P_y = \rho \cos\beta$), see {claim}`ch2.ik.eq21`.'
 - id: ch2.ik.eq21
   source: Eq. (21)
@@ -320,8 +321,8 @@ claims:
   status: reproduced
   evidence: independent
   note: 'The printed matrix is the transpose of ${}^0_3R$, i.e. ${}^3_0R$ in Craig''s notation, as labelled.
-    Eq. (22) equates it with ${}^3_6R$, which is garbled notation: numerically ${}^3_0R = {}^3_6R\,({}^0_6R)^T$,
-    with ${}^3_6R$ a function of $\theta_4 \ldots \theta_6$ from Eq. (6)-(21).'
+    Eq. {eq}`eq-22` equates it with ${}^3_6R$, which is garbled notation: numerically ${}^3_0R = {}^3_6R\,({}^0_6R)^T$,
+    with ${}^3_6R$ a function of $\theta_4 \ldots \theta_6$ from Eq. {eq}`eq-6`-{eq}`eq-21`.'
 - id: ch2.ik.eq24
   source: Eq. (24)
   quantity: 'max |θ2 from Eq. (24) - θ2| over the test poses (thesis implies 0: ''Eq. (24)'')'
@@ -391,8 +392,8 @@ claims:
   evidence: independent
   note: The zero block is the linear velocity of joints 1-3 at the intersection of their axes; with rows
     $[\omega; v]$ it is the lower-left block, with rows $[v; \omega]$ the upper-left one. The printed
-    layout ($J_{12}$ upper right) matches neither literally; the determinant factorisation Eq. (30) holds
-    either way up to sign.
+    layout ($J_{12}$ upper right) matches neither literally; the determinant factorisation Eq. {eq}`eq-30`
+    holds either way up to sign.
 - id: ch2.sing.eq30
   source: Eq. (30)
   quantity: 'max | |det J| - |det(J11) det(J22)| | over random poses, Eq. (30) (thesis implies 0: ''det(J)
@@ -452,7 +453,7 @@ claims:
     rel: 1.0e-06
   status: reproduced
   evidence: independent
-  note: 'The same shoulder singularity as Eq. (31): $q_6$ is immaterial.'
+  note: 'The same shoulder singularity as Eq. {eq}`eq-31`: $q_6$ is immaterial.'
 - id: ch2.sing.eq34
   source: Eq. (34)
   quantity: 'max |det J| at q5 = π/2, q6 = π (other joints random) (thesis implies 0: ''Eq. (34)'')'
@@ -560,8 +561,8 @@ claims:
     abs: 1.0e-09
   status: reproduced
   evidence: independent
-  note: $a_3$ = 50 mm is printed and sets the scale of Eq. (4) in the solve; the five lost cells come
-    out zero from Eq. (4) alone, as §2.4 says.
+  note: $a_3$ = 50 mm is printed and sets the scale of Eq. {eq}`eq-4` in the solve; the five lost cells
+    come out zero from Eq. {eq}`eq-4` alone, as §2.4 says.
 - id: ch2.dh.d_zeros
   source: Table 2.1; §2.4, p. 13
   quantity: 'joint offsets d_1, d_2, d_3, d_4, d_6 from the same solve (thesis implies [0, 0, 0, 0, 0]:
@@ -584,7 +585,7 @@ claims:
     abs: 1.0e-09
   status: reproduced
   evidence: independent
-  note: Lost from the extracted table; Eq. (4) determines them as zero.
+  note: Lost from the extracted table; Eq. {eq}`eq-4` determines them as zero.
 - id: ch2.dh.d5
   source: Table 2.1; §2.4
   quantity: the elbow-to-wrist offset d_5, lost from the extracted Table 2.1
@@ -595,8 +596,9 @@ claims:
   tolerance: {}
   status: not-reproducible
   evidence: reconstruction-input
-  note: 'Printed nowhere (Eq. (4) and (6) carry it as a symbol). data/reconstructed.yaml takes 60 mm from
-    three published results, recomputed in this cell: the joint-2 gravity maximum of §2.8.3 (59.7 mm;
-    {claim}`ch2.gravity.tau2_max`), the mean link-2 inertia of §4.1.3 read in g·mm² (58.6 mm; {claim}`ch2.inertia.m22_mean`)
-    and the reach of Table 6.1 (at least 51.2 mm). A value reconstructed from other results cannot be
-    checked against the thesis, and those results cannot confirm it.'
+  note: 'Printed nowhere (Eq. {eq}`eq-4` and {eq}`eq-6` carry it as a symbol). data/reconstructed.yaml
+    takes 60 mm from three published results, recomputed in this cell: the joint-2 gravity maximum of
+    §2.8.3 (59.7 mm; {claim}`ch2.gravity.tau2_max`), the mean link-2 inertia of §4.1.3 read in g·mm² (58.6
+    mm; {claim}`ch2.inertia.m22_mean`) and the reach of {numref}`tab-6-1` (at least 51.2 mm). A value
+    reconstructed from other results cannot be checked against the thesis, and those results cannot confirm
+    it.'

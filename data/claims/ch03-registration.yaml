@@ -12,9 +12,10 @@ claims:
   tolerance: {}
   status: reproduced
   evidence: independent
-  note: 'Printed as $P = [PC_t - R\,PC_m]^T$. The centroids are named $CP_x$ in Eq. (44), and the transpose
-    is spurious: with points as columns (Eq. (44)) $PC_t - R\,PC_m$ is already the column Eq. (50) needs;
-    the ${}^T$ belongs to MATLAB''s row-vector convention, where the line would read `PC_t - PC_m*R''`.'
+  note: 'Printed as $P = [PC_t - R\,PC_m]^T$. The centroids are named $CP_x$ in Eq. {eq}`eq-44`, and the
+    transpose is spurious: with points as columns (Eq. {eq}`eq-44`) $PC_t - R\,PC_m$ is already the column
+    Eq. {eq}`eq-50` needs; the ${}^T$ belongs to MATLAB''s row-vector convention, where the line would
+    read `PC_t - PC_m*R''`.'
 - id: ch3.eq47.reflection
   source: Eq. (47)
   quantity: 'det R of R = V Uᵀ as printed, least over the two valid SVDs of H for the Fig. 6.2 points
@@ -27,12 +28,12 @@ claims:
   status: deviates
   evidence: independent
   cause: demonstrated
-  note: Eq. (47) omits the reflection guard. For coplanar fiducials (any three points, as in §6.2; the
-    four Table 6.1 landmarks, all at $z$ = 19 mm) $H$ has a zero singular value, both signs of its singular
-    vectors give a valid SVD, and for one of them $V U^T$ is a reflection (determinant -1); which one
-    a LAPACK build returns is not specified. The fix (Arun et al. 1987; Umeyama 1991) is $R = V \operatorname{diag}(1,
-    1, \det(V U^T))\, U^T$, as in `mbotlib.registration.svd_register`. A reflection maps points off the
-    fiducial plane (the drilling target) to their mirror images.
+  note: Eq. {eq}`eq-47` omits the reflection guard. For coplanar fiducials (any three points, as in §6.2;
+    the four {numref}`tab-6-1` landmarks, all at $z$ = 19 mm) $H$ has a zero singular value, both signs
+    of its singular vectors give a valid SVD, and for one of them $V U^T$ is a reflection (determinant
+    -1); which one a LAPACK build returns is not specified. The fix (Arun et al. 1987; Umeyama 1991) is
+    $R = V \operatorname{diag}(1, 1, \det(V U^T))\, U^T$, as in `mbotlib.registration.svd_register`. A
+    reflection maps points off the fiducial plane (the drilling target) to their mirror images.
 - id: ch3.eq47.least_squares
   source: §3.1, Eq. (44)-(48)
   quantity: 'rotation angle between Eq. (44)-(48) (with the reflection guard) and the least-squares optimum

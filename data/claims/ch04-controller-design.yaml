@@ -45,8 +45,8 @@ claims:
     abs: 0.1
   status: reproduced
   evidence: independent
-  note: 'Eq. (54) says ''the rise time is defined as 2% of the settling time'' but divides by 0.2: it
-    means 20 %. Elsewhere ''$t_r(2\%)$'' labels the rise time.'
+  note: 'Eq. {eq}`eq-54` says ''the rise time is defined as 2% of the settling time'' but divides by 0.2:
+    it means 20 %. Elsewhere ''$t_r(2\%)$'' labels the rise time.'
 - id: ch4.req.omega_n_inner
   source: Eq. (55)
   quantity: velocity-loop natural frequency 1.8/t_r
@@ -57,7 +57,7 @@ claims:
     abs: 1
   status: reproduced
   evidence: independent
-  note: Eq. (55) labels this inner-loop natural frequency $\omega_n(\mathrm{outer})$.
+  note: Eq. {eq}`eq-55` labels this inner-loop natural frequency $\omega_n(\mathrm{outer})$.
 - id: ch4.req.zeta_inner
   source: Eq. (57)
   quantity: damping ratio for M_p = 0.2
@@ -82,10 +82,10 @@ claims:
   status: deviates
   evidence: independent
   cause: demonstrated
-  note: Eq. (58) as printed, $\ln(1\%)/t_s$, is negative (-191.9); the thesis prints +192, Eq. (63) prints
-    its counterpart as -47.9 and §4.2.1.2 as +47.97. The magnitude 191.9 1/s is right as a decay rate
-    (poles left of $-\sigma$). The formula also uses a 1 % band while settling is judged at 2 % (that
-    would give 163 1/s).
+  note: Eq. {eq}`eq-58` as printed, $\ln(1\%)/t_s$, is negative (-191.9); the thesis prints +192, Eq.
+    {eq}`eq-63` prints its counterpart as -47.9 and §4.2.1.2 as +47.97. The magnitude 191.9 1/s is right
+    as a decay rate (poles left of $-\sigma$). The formula also uses a 1 % band while settling is judged
+    at 2 % (that would give 163 1/s).
 - id: ch4.req.omega_n_outer
   source: Eq. (59)
   quantity: position-loop natural frequency 375/4
@@ -130,7 +130,7 @@ claims:
   status: reproduced
   evidence: independent
   note: '$\ln(0.01)/0.096$ = -47.97; printed -47.9 (truncated) here and +47.97 in §4.2.1.2: the sign is
-    inconsistent with Eq. (58).'
+    inconsistent with Eq. {eq}`eq-58`.'
 - id: ch4.model.eq76
   source: Eq. (76)
   quantity: motor speed per armature voltage, from Eq. (64)-(72)
@@ -142,7 +142,7 @@ claims:
     abs: 0
   status: reproduced
   evidence: independent
-  note: Solved symbolically from Eq. (69)-(72).
+  note: Solved symbolically from Eq. {eq}`eq-69`-{eq}`eq-72`.
 - id: ch4.model.eq84
   source: Eq. (84)
   quantity: output-shaft speed per armature voltage, with the driveline Eq. (77)-(83)
@@ -154,8 +154,8 @@ claims:
     abs: 0
   status: reproduced
   evidence: independent
-  note: Printed with $J$ and $B$ standing for $J_t = J + J_c/K_r^2$ and $B_t = B + B_c/K_r^2$ (Eq. (83));
-    derived from Eq. (69)-(72) with the reflected load of Eq. (80).
+  note: Printed with $J$ and $B$ standing for $J_t = J + J_c/K_r^2$ and $B_t = B + B_c/K_r^2$ (Eq. {eq}`eq-83`);
+    derived from Eq. {eq}`eq-69`-{eq}`eq-72` with the reflected load of Eq. {eq}`eq-80`.
 - id: ch4.model.eq85
   source: Eq. (85)
   quantity: canonical second-order form, K_g = 1/K_r
@@ -167,7 +167,7 @@ claims:
     abs: 0
   status: reproduced
   evidence: independent
-  note: Eq. (84) with $K_r = 1/K_g$, divided through by $L_a J$ ($J$, $B$ standing for $J_t$, $B_t$).
+  note: Eq. {eq}`eq-84` with $K_r = 1/K_g$, divided through by $L_a J$ ($J$, $B$ standing for $J_t$, $B_t$).
 - id: ch4.model.eq88
   source: Eq. (88)
   quantity: pole p_1 (the + root)
@@ -192,9 +192,9 @@ claims:
     abs: 0
   status: reproduced
   evidence: independent
-  note: The second equality of Eq. (89) is exact. The model itself drops $B$ and the gear ratio (gain
-    $1/k_m$ instead of $1/(k_m K_r)$), and its slow pole $-k_m^2/(R_a J_t)$ = -6.19 differs from the true
-    -6.5625 by the neglected $B_T/J_t$ = 0.37.
+  note: The second equality of Eq. {eq}`eq-89` is exact. The model itself drops $B$ and the gear ratio
+    (gain $1/k_m$ instead of $1/(k_m K_r)$), and its slow pole $-k_m^2/(R_a J_t)$ = -6.19 differs from
+    the true -6.5625 by the neglected $B_T/J_t$ = 0.37.
 - id: ch4.plant.load_inertia
   source: §4.1.3, p. 34
   quantity: M22/K_r², link 2 referred to the motor
@@ -236,8 +236,8 @@ claims:
   status: reproduced
   evidence: independent
   note: Reproduced only with the unrounded mean motor constant 2.2809 × 10⁻³ V·s (Appendix A.3); with
-    Table 5.1's 2.28 × 10⁻³ the numerator and constant term are 9.200 × 10⁶ and 4.764 × 10⁶. $R_a$ = 10.9
-    Ω (multimeter), $L_a$ = 15.002 µH, $B_T$, $J_t$ as above.
+    {numref}`table-5-1`'s 2.28 × 10⁻³ the numerator and constant term are 9.200 × 10⁶ and 4.764 × 10⁶.
+    $R_a$ = 10.9 Ω (multimeter), $L_a$ = 15.002 µH, $B_T$, $J_t$ as above.
 - id: ch4.plant.fast_pole
   source: §4.2.1.1, p. 38
   quantity: electrical pole of Eq. (87)
@@ -272,16 +272,16 @@ claims:
   status: deviates
   evidence: independent
   cause: not-found
-  note: 'The text''s ''-4.67'' contradicts Eq. (87)/(92), whose roots are -6.5625 and -7.2657 × 10⁵, and
-    the same paragraph''s pole-zero reading -6.5624. It would need $J_t$ = 1.083 × 10⁻⁷ kg·m² ($M_{22}$
-    = 3.83 × 10⁻³ kg·m²). Cause not found. Tried (Chapter 4 notebook): the 30 g payload of §2.8.5 at the
-    wrist (mean $M_{22}$ 4.98 × 10⁻⁴ kg·m²; with the ×10 slip of the printed $M_{22}$ the pole is -3.79,
-    not -4.67); the mean $M_{22}$ without the slip (-16.69), ten times the mean $M_{11}$ (-7.37), ten
-    times the largest $M_{22}$ (at the zero pose, -4.97); and 252 combinations of $k_m$ (A.3 mean, Table
-    5.1, A.3 slope), $R_a$ (multimeter, A.1 slope), viscous friction ($B_T$, $B_M$, $B_D$), gear ratio
-    (214.28, 198) and these loads. The nearest, -4.61 to -4.77, all need the ×10 zero-pose $M_{22}$ with
-    the A.1 slope resistance and differ in the friction and $k_m$ they need: no one consistent parameter
-    set gives -4.67, and with 252 tries a near value is expected by chance.'
+  note: 'The text''s ''-4.67'' contradicts Eq. {eq}`eq-87`/(92), whose roots are -6.5625 and -7.2657 ×
+    10⁵, and the same paragraph''s pole-zero reading -6.5624. It would need $J_t$ = 1.083 × 10⁻⁷ kg·m²
+    ($M_{22}$ = 3.83 × 10⁻³ kg·m²). Cause not found. Tried (Chapter 4 notebook): the 30 g payload of §2.8.5
+    at the wrist (mean $M_{22}$ 4.98 × 10⁻⁴ kg·m²; with the ×10 slip of the printed $M_{22}$ the pole
+    is -3.79, not -4.67); the mean $M_{22}$ without the slip (-16.69), ten times the mean $M_{11}$ (-7.37),
+    ten times the largest $M_{22}$ (at the zero pose, -4.97); and 252 combinations of $k_m$ (the A.3 mean,
+    the A.3 slope or {numref}`table-5-1`), $R_a$ (multimeter, A.1 slope), viscous friction ($B_T$, $B_M$,
+    $B_D$), gear ratio (214.28, 198) and these loads. The nearest, -4.61 to -4.77, all need the ×10 zero-pose
+    $M_{22}$ with the A.1 slope resistance and differ in the friction and $k_m$ they need: no one consistent
+    parameter set gives -4.67, and with 252 tries a near value is expected by chance.'
 - id: ch4.plant.tau_m
   source: Eq. (90), p. 36
   quantity: electromechanical time constant R_a J/k_m²
@@ -293,8 +293,8 @@ claims:
   status: deviates
   evidence: independent
   cause: demonstrated
-  note: 'Eq. (90)''s $R_a J_t/k_m^2$ is 0.1615 s. The printed 2.6955 s is $J_t/B_T$ (claim {claim}`ch4.plant.tau_m_j_over_b`),
-    the ''$\approx J/B$'' of Eq. (90). That approximation needs $k_m^2/R_a \ll B$, but here $k_m^2/R_a$
+  note: 'Eq. {eq}`eq-90`''s $R_a J_t/k_m^2$ is 0.1615 s. The printed 2.6955 s is $J_t/B_T$ (claim {claim}`ch4.plant.tau_m_j_over_b`),
+    the ''$\approx J/B$'' of Eq. {eq}`eq-90`. That approximation needs $k_m^2/R_a \ll B$, but here $k_m^2/R_a$
     = 4.8 × 10⁻⁷ N·m·s is 17 times $B_T$: back-EMF damping dominates. The true dominant time constant
     is 1/6.5625 = 0.152 s.'
 - id: ch4.plant.tau_m_j_over_b
@@ -330,9 +330,9 @@ claims:
   status: deviates
   evidence: independent
   cause: demonstrated
-  note: The exact 10-90 % rise of Eq. (87) is ln 9/6.5625 = 0.3348 s (dominated by the slow pole); the
-    printed 0.338 s is 1 % longer, the error of a coarse simulation grid (python-control's default grid
-    gives 0.340 s). Not a model difference.
+  note: The exact 10-90 % rise of Eq. {eq}`eq-87` is ln 9/6.5625 = 0.3348 s (dominated by the slow pole);
+    the printed 0.338 s is 1 % longer, the error of a coarse simulation grid (python-control's default
+    grid gives 0.340 s). Not a model difference.
 - id: ch4.fig4_3.settling
   source: §4.1.3, Fig. 4.3
   quantity: 'open-loop 1 V step: settling time (2 %)'
@@ -354,7 +354,7 @@ claims:
     abs: 0.01
   status: reproduced
   evidence: independent
-  note: 'DC gain of Eq. (87): $k_m/(K_r (B_T R_a + k_m^2))$ per volt.'
+  note: 'DC gain of Eq. {eq}`eq-87`: $k_m/(K_r (B_T R_a + k_m^2))$ per volt.'
 - id: ch4.fig4_4.measured
   source: §4.1.3, Fig. 4.4
   quantity: measured 5 V drive step responses (500-900 µs sampling)
@@ -382,7 +382,7 @@ claims:
     abs: 0.01
   status: reproduced
   evidence: independent
-  note: 'DC gain of Eq. (87) times the slow pole: 1.9303 × 6.5625.'
+  note: 'DC gain of Eq. {eq}`eq-87` times the slow pole: 1.9303 × 6.5625.'
 - id: ch4.eq93.pole
   source: Eq. (93)
   quantity: 'first-order reduction: pole (s + p)'
@@ -393,7 +393,7 @@ claims:
     abs: 0.001
   status: reproduced
   evidence: independent
-  note: The slow pole of Eq. (87) (-6.5625); neglecting $L_a$ gives -6.56248.
+  note: The slow pole of Eq. {eq}`eq-87` (-6.5625); neglecting $L_a$ gives -6.56248.
 - id: ch4.inner.p_gain
   source: §4.2.1.1, Fig. 4.8
   quantity: proportional velocity gain (ours - least gain meeting t_r ≤ 4.8 ms)
@@ -405,8 +405,8 @@ claims:
   status: reproduced
   evidence: independent
   note: A sisotool design choice, so ours is the least P gain whose loop rises (10-90 %) within the 4.8
-    ms requirement, 35.62 (first-order plant Eq. (93)); the thesis stopped at 35.9, 0.8 % above it. Tolerance
-    1 % for a hand-tuned value.
+    ms requirement, 35.62 (first-order plant Eq. {eq}`eq-93`); the thesis stopped at 35.9, 0.8 % above
+    it. Tolerance 1 % for a hand-tuned value.
 - id: ch4.inner.p_rise
   source: §4.2.1.1, Fig. 4.8
   quantity: 'P velocity loop (K = 35.9): rise time'
@@ -417,7 +417,7 @@ claims:
     abs: 0.1
   status: reproduced
   evidence: independent
-  note: 10-90 % on Eq. (93) with K = 35.9 (4.76 ms; printed 4.7, truncated).
+  note: 10-90 % on Eq. {eq}`eq-93` with K = 35.9 (4.76 ms; printed 4.7, truncated).
 - id: ch4.inner.p_settling
   source: §4.2.1.1, Fig. 4.8
   quantity: 'P velocity loop: settling time'
@@ -471,7 +471,7 @@ claims:
     abs: 0.1
   status: reproduced
   evidence: independent
-  note: 10-90 % on Eq. (93) with $C_1$ (1.44 ms; full Eq. (87) gives the same).
+  note: 10-90 % on Eq. {eq}`eq-93` with $C_1$ (1.44 ms; full Eq. {eq}`eq-87` gives the same).
 - id: ch4.inner.lag_settling
   source: §4.2.1.1, Fig. 4.10
   quantity: 'lag velocity loop: settling time'
@@ -527,8 +527,8 @@ claims:
     rel: 0.001
   status: reproduced
   evidence: independent
-  note: Derived as $C_1 G/(s (1 + C_1 G))$ with the reduced plant Eq. (93); tolerance rel 10⁻³ (one unit
-    of 1393).
+  note: Derived as $C_1 G/(s (1 + C_1 G))$ with the reduced plant Eq. {eq}`eq-93`; tolerance rel 10⁻³
+    (one unit of 1393).
 - id: ch4.outer.k1_rise
   source: §4.2.1.2, Fig. 4.12
   quantity: 'position loop with K = 1: rise time'
@@ -572,8 +572,8 @@ claims:
     abs: 1
   status: reproduced
   evidence: independent
-  note: 2 % band, continuous loop with the reduced plant Eq. (93) (the full Eq. (87) gives the same to
-    0.1 ms).
+  note: 2 % band, continuous loop with the reduced plant Eq. {eq}`eq-93` (the full Eq. {eq}`eq-87` gives
+    the same to 0.1 ms).
 - id: ch4.outer.ess
   source: §4.2.1.2, Fig. 4.14
   quantity: 'position loop: steady-state error (thesis implies 0: ''zero steady state error'')'
@@ -584,7 +584,7 @@ claims:
     abs: 1.0e-09
   status: reproduced
   evidence: independent
-  note: 'Type-1 loop (the integrator of Eq. (97)): DC gain exactly 1.'
+  note: 'Type-1 loop (the integrator of Eq. {eq}`eq-97`): DC gain exactly 1.'
 - id: ch4.digital.d1
   source: Eq. (99)
   quantity: 'D_1 by ZOH at 800 µs: gain, zero, pole'
@@ -602,7 +602,8 @@ claims:
   status: reproduced
   evidence: independent
   note: 'Zero-order hold of $C_1$ at 800 µs: gain 110, zero 0.95212, pole 0.99521. The matched-pole-zero
-    and Tustin maps give zero 0.9531 and gain 112.4, so the printed Eq. (99) is the ZOH map, as stated.'
+    and Tustin maps give zero 0.9531 and gain 112.4, so the printed Eq. {eq}`eq-99` is the ZOH map, as
+    stated.'
 - id: ch4.digital.inner_rise
   source: §4.2.2, Fig. 4.16
   quantity: 'discrete velocity loop: rise time'
@@ -616,9 +617,9 @@ claims:
   cause: not-found
   note: 'Depends on the discretization. A sampled loop (ZOH plant at 800 µs) crosses both 10 % and 90
     % at the first sample: python-control reports 0 (0.8 ms at best). The hybrid loop (continuous drive
-    Eq. (87), $D_1$ sampling and holding - a Simulink model with a discrete controller) rises in 0.575
-    ms, which truncates to the printed 0.5 ms. Cause not found: no loop gives 0.5 ms; tried the sampled
-    and the hybrid loop.'
+    Eq. {eq}`eq-87`, $D_1$ sampling and holding - a Simulink model with a discrete controller) rises in
+    0.575 ms, which truncates to the printed 0.5 ms. Cause not found: no loop gives 0.5 ms; tried the
+    sampled and the hybrid loop.'
 - id: ch4.digital.inner_settling
   source: §4.2.2, Fig. 4.16
   quantity: 'discrete velocity loop: settling time'
@@ -632,8 +633,9 @@ claims:
   cause: not-found
   note: No definition gives 1 ms. After the first-sample peak at 0.8 ms the response sits ~3 % high on
     the slow lag tail and enters the 2 % band at 10.6 ms (hybrid; sampled 11.2 ms); the 5 % band gives
-    1.4 ms (hybrid) / 1.6 ms (sampled). The fast transient ends near 1 ms, where Fig. 4.10's settling
-    was also read. Cause not found; tried the 2 % and 5 % bands on the hybrid and the sampled loop.
+    1.4 ms (hybrid) / 1.6 ms (sampled). The fast transient ends near 1 ms, where {numref}`fig-4-10`'s
+    settling was also read. Cause not found; tried the 2 % and 5 % bands on the hybrid and the sampled
+    loop.
 - id: ch4.digital.inner_overshoot
   source: §4.2.2, Fig. 4.16
   quantity: 'discrete velocity loop: overshoot'
@@ -644,9 +646,9 @@ claims:
     abs: 0.1
   status: reproduced
   evidence: independent
-  note: 'Reproduced by the hybrid loop (continuous drive Eq. (87) with $D_1$: 11.20 %); sampling with
-    the reduced plant Eq. (93) gives 11.24 %, with the full Eq. (87) 11.05 %. The overshoot is the first
-    sample: 110 V applied for 0.8 ms.'
+  note: 'Reproduced by the hybrid loop (continuous drive Eq. {eq}`eq-87` with $D_1$: 11.20 %); sampling
+    with the reduced plant Eq. {eq}`eq-93` gives 11.24 %, with the full Eq. {eq}`eq-87` 11.05 %. The overshoot
+    is the first sample: 110 V applied for 0.8 ms.'
 - id: ch4.digital.outer_rise
   source: §4.2.2, Fig. 4.17
   quantity: 'discrete position loop: rise time'
@@ -676,8 +678,8 @@ claims:
     Tested: the continuous velocity loop $C_1$ with only the position controller sampled ($D_2$ at 3.2
     ms) rises in 13.5 ms and settles in 26.1 ms, both printed values (14, 26 ms) to their digit, and it
     is the only variant tried that gives both. §4.2.2 says only the lag compensator needed converting;
-    the printed Fig. 4.17 numbers are those of a loop in which the position controller alone is sampled.
-    Ours stays the fully digital loop that the firmware runs.'
+    the printed {numref}`fig-4-17` numbers are those of a loop in which the position controller alone
+    is sampled. Ours stays the fully digital loop that the firmware runs.'
 - id: ch4.digital.eq101
   source: Eq. (101)
   quantity: inner-loop difference equation
@@ -703,8 +705,8 @@ claims:
     abs: 0
   status: reproduced
   evidence: independent
-  note: 'A gain needs no conversion (Eq. (100)): $u[k] = 112.26\, e[k]$, derived from $D_2(z)$ the same
-    way.'
+  note: 'A gain needs no conversion (Eq. {eq}`eq-100`): $u[k] = 112.26\, e[k]$, derived from $D_2(z)$
+    the same way.'
 - id: ch4.req.sample_rate
   source: §4.1, p. 28
   quantity: the sampling rate of the 800 µs worst-case loop ('800[us] or 1.25[kHz]')
@@ -728,7 +730,7 @@ claims:
     abs: 0.005
   status: reproduced
   evidence: independent
-  note: 0.45595 rounds to 0.46 at two digits (Eq. (57) prints 0.457, {claim}`ch4.req.zeta_inner`).
+  note: 0.45595 rounds to 0.46 at two digits (Eq. {eq}`eq-57` prints 0.457, {claim}`ch4.req.zeta_inner`).
 - id: ch4.req.sigma_outer_text
   source: §4.2.1.2, p. 42
   quantity: position-loop decay σ = ln(1%)/t_s as restated in the outer-loop design
@@ -741,10 +743,10 @@ claims:
   status: deviates
   evidence: independent
   cause: demonstrated
-  note: 'The magnitude is right ($\ln(0.01)/0.096$ = -47.97), the sign is not: Eq. (63) prints -47.9 for
-    the same formula, Eq. (58) +192 for its inner-loop counterpart ({claim}`ch4.req.sigma_inner`). As
-    a decay rate (poles left of $-\sigma$) the positive value is the usual convention, so the slip is
-    in the formula $\ln(1\%)/t_s$, which needs a minus sign.'
+  note: 'The magnitude is right ($\ln(0.01)/0.096$ = -47.97), the sign is not: Eq. {eq}`eq-63` prints
+    -47.9 for the same formula, Eq. {eq}`eq-58` +192 for its inner-loop counterpart ({claim}`ch4.req.sigma_inner`).
+    As a decay rate (poles left of $-\sigma$) the positive value is the usual convention, so the slip
+    is in the formula $\ln(1\%)/t_s$, which needs a minus sign.'
 - id: ch4.req.max_speed
   source: §4.1, p. 28
   quantity: top speed of the drive (identified model, 5 V supply, Coulomb friction) against 'the maximum
@@ -758,8 +760,8 @@ claims:
   evidence: independent
   cause: not-found
   note: §4.1's 'less approximately 8 rad/s' is exceeded by the identified model at the 5 V supply (9.05
-    rad/s with the total Coulomb friction, 9.65 rad/s without); Table 5.1's 7.6 rad/s satisfies it. The
-    gap is the one investigated at {claim}`appA.t51.omega_max`.
+    rad/s with the total Coulomb friction, 9.65 rad/s without); {numref}`table-5-1`'s 7.6 rad/s satisfies
+    it. The gap is the one investigated at {claim}`appA.t51.omega_max`.
 - id: ch4.model.poles_real
   source: §4.1.3, p. 36
   quantity: 'both roots of Eq. (88) are real and negative with the Eq. (87) numbers ((R_a J_t)² - 4 L_a
@@ -786,7 +788,7 @@ claims:
   status: deviates
   evidence: independent
   cause: demonstrated
-  note: 'The approximation gives -6.188, 5.7 % from the exact -6.5625. Cause tested in the cell: Eq. (88)-(89)
+  note: 'The approximation gives -6.188, 5.7 % from the exact -6.5625. Cause tested in the cell: Eq. {eq}`eq-88`-{eq}`eq-89`
     drop the viscous friction $B_T$; $B_T R_a/k_m^2$ = 0.060, and with it kept, $-(k_m^2 + B_T R_a)/(R_a
     J_t)$ = -6.5625, within 10⁻⁵ of the exact pole. The condition $L_a \ll R_a^2 J/k_m^2$ holds by a factor
     of about 10⁵, so the inductance is not the cause.'
@@ -815,7 +817,7 @@ claims:
     abs: 0.005
   status: reproduced
   evidence: independent
-  note: 19.2 ms / 6 = 3.2 ms, Eq. (60) and the rule of §4.1 (the firmware's own period is {claim}`ch5.firmware.outer_period`).
+  note: 19.2 ms / 6 = 3.2 ms, Eq. {eq}`eq-60` and the rule of §4.1 (the firmware's own period is {claim}`ch5.firmware.outer_period`).
 - id: ch4.digital.bode_match
   source: §4.2.2, Fig. 4.15
   quantity: 'largest difference of the Bode magnitudes of D1 (ZOH, 800 µs) and C1 up to the Nyquist frequency

@@ -11,8 +11,8 @@ claims:
   tolerance: {}
   status: not-reproducible
   evidence: independent
-  note: 'The path of Fig. 6.1 is not given, so the figure and its 0.08 m threshold cannot be recomputed.
-    The notebook shows the same analysis on a vertical path through the workspace: the manipulability
+  note: 'The path of {numref}`fig-6-1` is not given, so the figure and its 0.08 m threshold cannot be
+    recomputed. The notebook shows the same analysis on a vertical path through the workspace: the manipulability
     falls to zero at the stretched-arm boundary $\lVert p \rVert = a_3 + d_5$ = 110 mm (the $q = 0$ singularity
     the thesis names), and the 0.08 m mark is drawn for comparison.'
 - id: ch6.fig6_4.z_error_largest
@@ -59,12 +59,12 @@ claims:
   status: deviates
   evidence: independent
   cause: not-found
-  note: The digital loop ($D_1$, $D_2$ with ZOH) exceeds 0.02 rad/s for 0.4 % of the run, peaking at 0.029
-    rad/s at the first outer-loop sample (t = 3.2 ms, before the position loop updates its speed command)
-    and briefly where the blends switch the acceleration; the continuous loop stays within 0.0053 rad/s
-    ({claim}`ch6.fig6_7.velocity_error_continuous`). The continuous cascade meets the bound ({claim}`ch6.fig6_7.velocity_error_continuous`,
+  note: 'The digital loop ($D_1$, $D_2$ with ZOH) exceeds 0.02 rad/s for 0.4 % of the run, peaking at
+    0.029 rad/s at the first outer-loop sample (t = 3.2 ms, before the position loop updates its speed
+    command) and briefly where the blends switch the acceleration; the continuous loop stays within 0.0053
+    rad/s ({claim}`ch6.fig6_7.velocity_error_continuous`). The continuous cascade meets the bound ({claim}`ch6.fig6_7.velocity_error_continuous`:
     0.0053 rad/s), so the printed bound fits a continuous model; the text does not say which model its
-    Fig. 6.7 ran, so the cause is not established.
+    {numref}`fig-6-7` ran, so the cause is not established.'
 - id: ch6.fig6_7.position_error_continuous
   source: §6.4, Fig. 6.7
   quantity: max |position error|, same trajectory, continuous cascade (C1, C2)
@@ -147,15 +147,15 @@ claims:
     rel: 0.25
   status: reproduced
   evidence: simulation-vs-measurement
-  note: 'SIMULATED, not measured: the thesis''s controller (Eq. (101)-(102), fixed point, 14-bit sensor)
-    on our drive model; the tolerance is the thesis''s "approximately".  Of the size measured, and the
-    cause is identified: the velocity loop hunts in a saturated limit cycle (drive at ±5 V in 70 % of
-    the ticks; a 4.6 mrad mean lag during the cruise plus a ripple of about 1 mrad).  Two causes, each
-    worth about 3 mrad in the Python loop: $D_1$ was designed for the printed $M_{22}$, ten times the
-    mean inertia, and is unstable in the small with the mean (largest pole 1.78 even with the exact speed);
-    and one count per tick of speed quantization is 53 V at the gain of 110.  With the printed inertia
-    and an ideal sensor the same run tracks to 0.3 mrad.  `simulate_cascade` of the same loop: 7.0 mrad.  Depends
-    on the reconstructed $d_5$ through the mean link inertia.'
+  note: 'SIMULATED, not measured: the thesis''s controller (Eq. {eq}`eq-101`-{eq}`eq-102`, fixed point,
+    14-bit sensor) on our drive model; the tolerance is the thesis''s "approximately".  Of the size measured,
+    and the cause is identified: the velocity loop hunts in a saturated limit cycle (drive at ±5 V in
+    70 % of the ticks; a 4.6 mrad mean lag during the cruise plus a ripple of about 1 mrad).  Two causes,
+    each worth about 3 mrad in the Python loop: $D_1$ was designed for the printed $M_{22}$, ten times
+    the mean inertia, and is unstable in the small with the mean (largest pole 1.78 even with the exact
+    speed); and one count per tick of speed quantization is 53 V at the gain of 110.  With the printed
+    inertia and an ideal sensor the same run tracks to 0.3 mrad.  `simulate_cascade` of the same loop:
+    7.0 mrad.  Depends on the reconstructed $d_5$ through the mean link inertia.'
 - id: ch6.fig6_5.z_joints
   source: §6.3, Fig. 6.5
   quantity: 'the two joints whose motion contributes most to the z motion of the resolved-rate helix (joint
@@ -177,8 +177,8 @@ claims:
     start pose (printed in the cell). Joint 5 cannot: its axis passes through the wrist point and the
     tool transform is a pure rotation (§2.2), so the position columns of the Jacobian for joints 5 and
     6 are zero at every pose (checked along the run). The thesis''s ''2 and 5'' would need a tool point
-    off the wrist, which Table 2.1 and §2.2 exclude. Cause of the printed ''5'' not found: it is not a
-    property of this arm in any configuration.'
+    off the wrist, which {numref}`tab-2-1` and §2.2 exclude. Cause of the printed ''5'' not found: it
+    is not a property of this arm in any configuration.'
 - id: ch6.fig6_6.degrees
   source: §6.4, p. 59
   quantity: end of the simulated test trajectory in degrees ('0[rad] to 0.5[rad] (0[Deg] to 30[deg])')

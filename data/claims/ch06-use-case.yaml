@@ -17,7 +17,7 @@ claims:
   note: The two point triples are not congruent (side lengths 4.90, 5.48, 6.78 against 4.47, 4.12, 5.74),
     so no rigid transform maps one onto the other; the least-squares T (a 21.2° rotation, mostly about
     z, and a translation) leaves residuals 0.36, 0.59, 0.81 (FRE 0.61; no unit printed). The text states
-    the mapping without residuals or T; the yellow-to-green mapping of Fig. 6.2 can only be approximate.
+    the mapping without residuals or T; the yellow-to-green mapping of {numref}`fig-6-2` can only be approximate.
 - id: ch6.table6_1.set_position
   source: §6.5.3, Table 6.1
   quantity: workspace point of the model set position [4, 6, 18.5] mm, registered from the four landmark
@@ -37,17 +37,18 @@ claims:
   evidence: independent
   cause: not-found
   note: 'Ours is 10.9 mm from the thesis. No rigid registration of the printed landmarks can give the
-    printed point: with Eq. (48), $\lVert T x - CP_t \rVert = \lVert x - CP_m \rVert$ = 7.23 mm for any
-    rotation, any correspondence order, $R$ or $R^T$, with or without the reflection guard, but the printed
-    point is 13.50 mm from the workspace centroid; a unit slip would need a scale of 1.48 or 0.31. A search
-    over 8192 variants (orders incl. many-to-one, 3-landmark subsets, $R$/$R^T$ in the mapping and the
-    translation, a missing centroid term, the inverse registration) comes no closer than 2.1 mm; rounding
-    of the inputs to 0.1 mm moves ours by hundredths of a mm. The printed point is 110.25 mm from the
-    base, beyond $a_3 + d_5$ = 110 mm ($d_5$ reconstructed); ours is 100.3 mm. The ''Measure'' row lies
-    in the model frame (on the 40 mm ball, 1.1-2.3 mm from the set position), consistent with the robot
-    having gone near our point. Cause not found: the search above rules out this registration of these
-    landmarks; another run, another landmark set or a typing slip cannot be told apart from the text.
-    Landmark residuals 1.48, 1.26, 1.70, 0.93 mm (FRE 1.38 mm), against the 0.3 mm requirement of §1.1.'
+    printed point: with Eq. {eq}`eq-48`, $\lVert T x - CP_t \rVert = \lVert x - CP_m \rVert$ = 7.23 mm
+    for any rotation, any correspondence order, $R$ or $R^T$, with or without the reflection guard, but
+    the printed point is 13.50 mm from the workspace centroid; a unit slip would need a scale of 1.48
+    or 0.31. A search over 8192 variants (orders incl. many-to-one, 3-landmark subsets, $R$/$R^T$ in the
+    mapping and the translation, a missing centroid term, the inverse registration) comes no closer than
+    2.1 mm; rounding of the inputs to 0.1 mm moves ours by hundredths of a mm. The printed point is 110.25
+    mm from the base, beyond $a_3 + d_5$ = 110 mm ($d_5$ reconstructed); ours is 100.3 mm. The ''Measure''
+    row lies in the model frame (on the 40 mm ball, 1.1-2.3 mm from the set position), consistent with
+    the robot having gone near our point. Cause not found: the search above rules out this registration
+    of these landmarks; another run, another landmark set or a typing slip cannot be told apart from the
+    text. Landmark residuals 1.48, 1.26, 1.70, 0.93 mm (FRE 1.38 mm), against the 0.3 mm requirement of
+    §1.1.'
 - id: ch6.table6_1.measure
   source: §6.5.3, Table 6.1
   quantity: 'distance of each of the four ''Measure'' points from the model set position [4, 6, 18.5]
