@@ -409,9 +409,11 @@ class Tracking:
         return self.set_path - self.theta
 
 
-def _fig_6_8_stream(duration: float, points: int, hold: float, dwell: float
-                    ) -> tuple[Array, Array, Callable[[Array], Array]]:
-    """§6.4's test as streamed: knot times [s], knots [deg], the set path (time [s] -> [rad])."""
+def fig_6_8_stream(duration: float = 1.0, points: int = 40, hold: float = 0.1, dwell: float = 0.5
+                   ) -> tuple[Array, Array, Callable[[Array], Array]]:
+    """§6.4's test as streamed (Fig. 6.8): the LSPB of ``lspb_test_hw`` over ``duration`` in
+    ``points`` G7 knots, a ``hold`` before, a ``dwell`` after; knot times [s], knots [deg], the
+    set path (time [s] -> [rad])."""
     from ..data import scalar
     from ..trajectory import lspb
 
@@ -427,7 +429,7 @@ def fig_6_8_tracking(controller: str = "redesign", duration: float = 1.0, points
                      hold: float = 0.1, dwell: float = 0.5) -> Tracking:
     """§6.4's test (Fig. 6.8), deterministic (:func:`stream_script_run`): joint 1 from 1° to 57°,
     an LSPB of ``duration`` in ``points`` G7 segments, a ``hold`` before it, a ``dwell`` after."""
-    t_knots, knots_deg, path = _fig_6_8_stream(duration, points, hold, dwell)
+    t_knots, knots_deg, path = fig_6_8_stream(duration, points, hold, dwell)
     pose = [float(knots_deg[0]), 0, 0, 0, 0, 0]
     run = stream_script_run(t_knots, knots_deg, pose, controller=controller)
     assert run.trace is not None
@@ -440,7 +442,7 @@ def fig_6_8_cascade(controller: str = "redesign", delay: float = redesign.COMPUT
                     ) -> Tracking:
     """:func:`fig_6_8_tracking` in :func:`firmware_loop` (``simulate_cascade``) at the outer-loop
     samples: joint 1's drive from rest at 1°, the DAC update ``delay`` [s] after the sample."""
-    t_knots, knots_deg, path = _fig_6_8_stream(1.0, 40, 0.1, 0.5)
+    t_knots, knots_deg, path = fig_6_8_stream()
     theta0 = math.radians(knots_deg[0])
     reference = stream_reference(round(theta0 / sensor_resolution()), knots_deg, t_knots)
     loop = firmware_loop(harness_drives()[0], reference, theta0, delay, controller=controller)
