@@ -7,17 +7,26 @@
 set -uo pipefail
 number=$1 name=$2 rerun=$3
 shift 3
+# The user and system time of the waited-for children into $children [s]: `times` runs here, in
+# this shell (in a subshell it would see none); its second line reads e.g. "1m2.500s 0m3.125s".
+children_cpu() {
+    local file
+    file=$(mktemp)
+    times >"$file"
+    children=$(awk 'NR == 2 { split($1, u, /[ms]/); split($2, s, /[ms]/);
+                              printf "%.3f", 60 * u[1] + u[2] + 60 * s[1] + s[2] }' "$file")
+    rm -f "$file"
+}
+# A lane's shell (`bash -c "step && step"`) runs its last step in its own process, whose
+# children's time then already holds the steps before: count only what this step adds.
+children_cpu
+cpu_before=$children
 start=$SECONDS
 printf '\n==> [%s] %s\n' "$number" "$name"
 "$@"
 status=$?
-# `times` (a builtin, no subshell): its second line is the user and system time of the waited-for
-# children, e.g. "1m2.500s 0m3.125s".
-times_file=$(mktemp)
-times >"$times_file"
-cpu=$(awk 'NR == 2 { split($1, u, /[ms]/); split($2, s, /[ms]/);
-                     printf "%d", 60 * u[1] + u[2] + 60 * s[1] + s[2] + 0.5 }' "$times_file")
-rm -f "$times_file"
+children_cpu
+cpu=$(awk -v a="$children" -v b="$cpu_before" 'BEGIN { printf "%d", a - b + 0.5 }')
 if [ "$status" -ne 0 ]; then
     printf '\n==> FAILED at step [%s] %s (exit status %d, after %d s, CPU %s s)\n' \
         "$number" "$name" "$status" "$((SECONDS - start))" "$cpu" >&2
