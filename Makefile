@@ -35,8 +35,9 @@ pdf: venv
 # then for the book on numpy's baseline kernels and OpenBLAS's generic one, where nbval's
 # comparison checks those executions (tools/portability.py): the checked outputs must be the
 # same on any x86-64 machine.  The book step then builds from the execution cache.
-# Independent steps run side by side on the two cores (tools/together.sh): the environment and
-# lint beside the firmware, the unit tests, benchmarks and nbval beside the book's.
+# Independent steps run side by side on the two cores (tools/together.sh): the environment
+# beside the firmware; the unit tests, benchmarks and nbval beside lint and the book's (lint there,
+# not after the environment, where the firmware's lane would wait for it).
 NBVAL := $(PY) -m pytest -n 2 --dist loadfile --nbval-lax --nbval-current-env -p no:randomly
 STEP := @tools/step.sh
 TEST_START := $(shell date +%s)
@@ -45,8 +46,7 @@ test:
 	$(STEP) 1/10 "Debian packages" "make debs" $(MAKE) --no-print-directory debs
 	@tools/together.sh \
 	    'tools/step.sh 2/10 "virtual environment ($(VENV) from requirements.txt)" "make venv" \
-	        $(MAKE) --no-print-directory venv && \
-	     tools/step.sh 3/10 "lint: ruff and mypy" "make lint" $(MAKE) --no-print-directory lint' \
+	        $(MAKE) --no-print-directory venv' \
 	    'tools/step.sh 4/10 "firmware: host tests, fuzzer, simulator harness" \
 	        "make -C firmware -j2 -O test" $(MAKE) -C firmware -j2 -O test'
 	@tools/together.sh \
@@ -54,7 +54,8 @@ test:
 	     tools/step.sh 6/10 "benchmarks, quick" "$(PY) benchmarks/run.py --quick" \
 	        $(PY) benchmarks/run.py --quick && \
 	     tools/step.sh 7/10 "notebooks under nbval" "$(NBVAL) notebooks" $(NBVAL) notebooks' \
-	    'tools/step.sh 8/10 "portability: the book executed on the portable code paths, checked" \
+	    'tools/step.sh 3/10 "lint: ruff and mypy" "make lint" $(MAKE) --no-print-directory lint && \
+	     tools/step.sh 8/10 "portability: the book executed on the portable code paths, checked" \
 	        "$(PY) tools/portability.py" $(PY) tools/portability.py && \
 	     tools/step.sh 9/10 "book: build the HTML from the execution cache" "make book" \
 	        $(MAKE) --no-print-directory book'
