@@ -599,6 +599,6 @@ claims:
   note: 'Printed nowhere (Eq. {eq}`eq-4` and {eq}`eq-6` carry it as a symbol). data/reconstructed.yaml
     takes 60 mm from three published results, recomputed in this cell: the joint-2 gravity maximum of
     §2.8.3 (59.7 mm; {claim}`ch2.gravity.tau2_max`), the mean link-2 inertia of §4.1.3 read in g·mm² (58.6
-    mm; {claim}`ch2.inertia.m22_mean`) and the reach of {numref}`tab-6-1` (at least 51.2 mm). A value
-    reconstructed from other results cannot be checked against the thesis, and those results cannot confirm
-    it.'
+    mm; {claim}`ch2.inertia.m22_mean`) and the reach of {ref}`Table 6.1 <tab-6-1-landmarks>` (at least
+    51.2 mm). A value reconstructed from other results cannot be checked against the thesis, and those
+    results cannot confirm it.'

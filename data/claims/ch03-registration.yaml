@@ -29,11 +29,11 @@ claims:
   evidence: independent
   cause: demonstrated
   note: Eq. {eq}`eq-47` omits the reflection guard. For coplanar fiducials (any three points, as in §6.2;
-    the four {numref}`tab-6-1` landmarks, all at $z$ = 19 mm) $H$ has a zero singular value, both signs
-    of its singular vectors give a valid SVD, and for one of them $V U^T$ is a reflection (determinant
-    -1); which one a LAPACK build returns is not specified. The fix (Arun et al. 1987; Umeyama 1991) is
-    $R = V \operatorname{diag}(1, 1, \det(V U^T))\, U^T$, as in `mbotlib.registration.svd_register`. A
-    reflection maps points off the fiducial plane (the drilling target) to their mirror images.
+    the four {ref}`Table 6.1 <tab-6-1-landmarks>` landmarks, all at $z$ = 19 mm) $H$ has a zero singular
+    value, both signs of its singular vectors give a valid SVD, and for one of them $V U^T$ is a reflection
+    (determinant -1); which one a LAPACK build returns is not specified. The fix (Arun et al. 1987; Umeyama
+    1991) is $R = V \operatorname{diag}(1, 1, \det(V U^T))\, U^T$, as in `mbotlib.registration.svd_register`.
+    A reflection maps points off the fiducial plane (the drilling target) to their mirror images.
 - id: ch3.eq47.least_squares
   source: §3.1, Eq. (44)-(48)
   quantity: 'rotation angle between Eq. (44)-(48) (with the reflection guard) and the least-squares optimum
