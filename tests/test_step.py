@@ -20,7 +20,9 @@ def _lane(*steps: str) -> str:
 
 
 def _cpu(output: str, number: str) -> int:
-    return int(re.search(rf"==> \[{number}\] .*: passed in \d+ s \(CPU (\d+) s\)", output)[1])
+    match = re.search(rf"==> \[{number}\] .*: passed in \d+ s \(CPU (\d+) s\)", output)
+    assert match, output
+    return int(match[1])
 
 
 def test_a_step_counts_its_own_cpu_time_not_the_previous_steps():
