@@ -28,6 +28,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .. import control, redesign, simulation
 from ..drive import Drive
+from ..trajectory import Trajectory, lspb
 from . import protocol
 from .client import MBot
 from .firmware import (
@@ -105,8 +106,6 @@ def stream_knots(duration: float, start: float, end: float, points: int,
     """An LSPB from ``start`` to ``end`` [rad] in ``duration`` [s] (§2.9, the Robotics Toolbox
     default blend), sampled at ``points + 1`` knots a whole number of outer periods apart, after
     a hold of ``t_hold`` at ``start``: (knot times [s], knot angles [rad])."""
-    from ..trajectory import lspb
-
     period = outer_period()
     step = round(duration / points / period) * period
     if step <= 0:
@@ -410,19 +409,18 @@ class Tracking:
 
 
 def fig_6_8_stream(duration: float = 1.0, points: int = 40, hold: float = 0.1, dwell: float = 0.5
-                   ) -> tuple[Array, Array, Callable[[Array], Array]]:
+                   ) -> tuple[Array, Array, Callable[[Array], Trajectory]]:
     """§6.4's test as streamed (Fig. 6.8): the LSPB of ``lspb_test_hw`` over ``duration`` in
     ``points`` G7 knots, a ``hold`` before, a ``dwell`` after; knot times [s], knots [deg], the
-    set path (time [s] -> [rad])."""
+    set path (times [s] -> its trajectory [rad])."""
     from ..data import scalar
-    from ..trajectory import lspb
 
     start, end = (math.radians(float(v)) for v in np.asarray(scalar("lspb_test_hw").value))
     t_knots, knots = stream_knots(duration, start, end, points, t_hold=hold)
     t0, length = t_knots[1], t_knots[-1] - t_knots[1]
     t_knots, knots = np.append(t_knots, t_knots[-1] + dwell), np.append(knots, knots[-1])
     return t_knots, np.degrees(knots), lambda t: lspb(start, end, length, np.clip(
-        t - t0, 0, length)).position[:, 0]
+        t - t0, 0, length))
 
 
 def fig_6_8_tracking(controller: str = "redesign", duration: float = 1.0, points: int = 40,
@@ -435,7 +433,8 @@ def fig_6_8_tracking(controller: str = "redesign", duration: float = 1.0, points
     assert run.trace is not None
     response = fil_response(run.trace, 1, model_timing=False)  # (the plant's angle only)
     window = response.time <= stream_reference(response.start_counts, knots_deg, t_knots).time[-1]
-    return Tracking(response.time[window], response.theta[window], path(response.time[window]))
+    return Tracking(response.time[window], response.theta[window],
+                    path(response.time[window]).position[:, 0])
 
 
 def fig_6_8_cascade(controller: str = "redesign", delay: float = redesign.COMPUTE_DELAY
@@ -447,4 +446,4 @@ def fig_6_8_cascade(controller: str = "redesign", delay: float = redesign.COMPUT
     reference = stream_reference(round(theta0 / sensor_resolution()), knots_deg, t_knots)
     loop = firmware_loop(harness_drives()[0], reference, theta0, delay, controller=controller)
     theta = loop.theta[np.round(reference.time / PLANT_STEP).astype(int)]
-    return Tracking(reference.time, theta, path(reference.time))
+    return Tracking(reference.time, theta, path(reference.time).position[:, 0])
