@@ -21,12 +21,11 @@ FIRMWARE_MEMBERS = {name: member for module in (fil, sim, traffic)
                         or (inspect.isclass(member) and not issubclass(member, Exception)))
                     and member.__module__ == module.__name__
                     and "controller" in inspect.signature(member).parameters}
-FIRMWARE_CALLS = set(FIRMWARE_MEMBERS)
 
 
 def test_the_firmware_calls_are_found():
     assert {"Simulator", "tick_under_hostile_traffic", "run_script", "firmware_loop",
-            "fig_6_8_tracking", "step_settling"} <= FIRMWARE_CALLS
+            "fig_6_8_tracking", "step_settling"} <= FIRMWARE_MEMBERS.keys()
 
 
 def _cells(name, kind):
@@ -41,7 +40,7 @@ def _calls(name):
             func = node.func
             called = func.attr if isinstance(func, ast.Attribute) else getattr(func, "id", "")
             keywords = {k.arg: k.value for k in node.keywords}
-            if called in FIRMWARE_CALLS and "controller" not in keywords:
+            if called in FIRMWARE_MEMBERS and "controller" not in keywords:
                 position = list(inspect.signature(FIRMWARE_MEMBERS[called]).parameters).index(
                     "controller")
                 if position < len(node.args):
@@ -56,7 +55,7 @@ def _literal(node):
 @pytest.mark.parametrize("name", THESIS_PAGES)
 def test_a_page_that_reproduces_the_thesis_runs_its_controller(name):
     calls = list(_calls(name))
-    starts = [(called, kw) for called, kw, _ in calls if called in FIRMWARE_CALLS]
+    starts = [(called, kw) for called, kw, _ in calls if called in FIRMWARE_MEMBERS]
     assert starts, f"{name} runs no firmware"
     wrong = [called for called, kw in starts if _literal(kw.get("controller")) != "thesis"]
     assert wrong == [], f"{name}: {wrong} without controller=\"thesis\""

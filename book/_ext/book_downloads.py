@@ -39,11 +39,11 @@ NOT_SOURCE = {".git", ".venv", "_build", "build", "__pycache__", ".pytest_cache"
 _ARCHIVES: dict[str, tuple[str, str]] = {}
 
 
-def _git(root: Path, *args: str) -> str:
+def _git(root: Path, *args: str, check: bool = True) -> str:
     # An identity for `git stash create`, which writes a commit object (and nothing else).
     command = ["git", "-C", str(root), "-c", "user.name=mbot-book",
                "-c", "user.email=mbot-book@localhost", *args]
-    return subprocess.run(command, check=True, capture_output=True, text=True).stdout.strip()
+    return subprocess.run(command, check=check, capture_output=True, text=True).stdout.strip()
 
 
 def _is_checkout(root: Path) -> bool:
@@ -95,8 +95,7 @@ def write_source_archive(root: Path, out: Path) -> tuple[str, str]:
     # A file whose time changed but not its content makes `stash create` fail until the
     # index's file times are refreshed (as `git status` does; a read-only or locked index
     # stays as it is).
-    subprocess.run(["git", "-C", str(root), "update-index", "-q", "--refresh"],
-                   capture_output=True, check=False)
+    _git(root, "update-index", "-q", "--refresh", check=False)
     changes = _git(root, "stash", "create")
     untracked = _git(root, "ls-files", "--others", "--exclude-standard")
     name = f"mbot-book-{commit}" + ("-modified" if changes else "")
